@@ -1,0 +1,127 @@
+//! Normal-force and centre-of-pressure coefficients (PHYSICS.md §4, "Coefficients").
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Coefficients at one flow condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroCoefficients {
+    /// Normal-force coefficient C_N (static, without the rotational ΔC_N), ≥ 0.
+    pub normal: f64,
+    /// Centre-of-pressure offset h: distance from the centroid toward the leading edge as a
+    /// fraction of the mean chord c (so x_cp/c from the leading edge is ½ − h).
+    pub centre_of_pressure: f64,
+}
+
+/// A source of plate coefficients, given the angle of attack ε ∈ [0, π/2], the tilt angle
+/// γ ∈ [0, π/2] (both radians) and the aspect ratio AR(γ) = b²/A of the plate in this flow.
+///
+/// Implementations must be pure functions of their arguments (the Monte Carlo engine shares
+/// one model across threads), finite for every argument in range.
+pub trait CoefficientModel: Send + Sync {
+    /// C_N and h at (ε, γ, AR).
+    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients;
+}
+
+impl<T: CoefficientModel + ?Sized> CoefficientModel for &T {
+    #[inline]
+    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        (**self).coefficients(epsilon, gamma, aspect_ratio)
+    }
+}
+
+impl<T: CoefficientModel + ?Sized> CoefficientModel for std::sync::Arc<T> {
+    #[inline]
+    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        (**self).coefficients(epsilon, gamma, aspect_ratio)
+    }
+}
+
+impl<T: CoefficientModel + ?Sized> CoefficientModel for Box<T> {
+    #[inline]
+    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        (**self).coefficients(epsilon, gamma, aspect_ratio)
+    }
+}
+
+/// Finite-wing lift slope C_Lα = 2π / (1 + 2/AR), per radian.
+#[inline]
+pub fn lift_slope(aspect_ratio: f64) -> f64 {
+    2.0 * PI / (1.0 + 2.0 / aspect_ratio)
+}
+
+/// The default analytic flat plate (PHYSICS.md §4):
+/// C_N = C_N90 · tanh(kε)/tanh(kπ/2) with k = C_Lα/C_N90, and h(ε) = ¼(1 − 2ε/π).
+///
+/// It is exactly C_N90 face-on for every γ, and its slope at ε = 0 is C_Lα/tanh(kπ/2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AnalyticPlate {
+    /// Normal-force coefficient of a plate normal to the flow (default 1.17).
+    pub c_n90: f64,
+}
+
+impl Default for AnalyticPlate {
+    fn default() -> Self {
+        Self { c_n90: 1.17 }
+    }
+}
+
+impl CoefficientModel for AnalyticPlate {
+    #[inline]
+    fn coefficients(&self, epsilon: f64, _gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        let k = lift_slope(aspect_ratio) / self.c_n90;
+        AeroCoefficients {
+            normal: self.c_n90 * (k * epsilon).tanh() / (k * FRAC_PI_2).tanh(),
+            centre_of_pressure: 0.25 * (1.0 - epsilon / FRAC_PI_2),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn face_on_is_c_n90_for_every_aspect_ratio() {
+        let m = AnalyticPlate::default();
+        for ar in [0.25, 0.5, 1.0, 2.0, 8.0] {
+            assert_relative_eq!(m.coefficients(FRAC_PI_2, 0.3, ar).normal, 1.17, max_relative = 1e-14);
+            assert_eq!(m.coefficients(0.0, 0.3, ar).normal, 0.0);
+        }
+    }
+
+    #[test]
+    fn slope_at_zero_is_finite_wing_slope_over_tanh() {
+        // Hand-worked: AR = 2 → C_Lα = π; k = π/1.17; slope = π / tanh(π²/2.34).
+        let m = AnalyticPlate::default();
+        let d = 1e-7;
+        let slope = m.coefficients(d, 0.0, 2.0).normal / d;
+        let expected = PI / (PI * PI / 2.34).tanh();
+        assert_relative_eq!(slope, expected, max_relative = 1e-6);
+        // "within 0.1 % of the finite-wing slope at AR = 2, 7 % steeper at AR = 0.5"
+        assert!((slope / PI - 1.0).abs() < 1e-3);
+        let s05 = m.coefficients(d, 0.0, 0.5).normal / d;
+        let cla = 2.0 * PI / 5.0;
+        assert!((s05 / cla - 1.07).abs() < 0.01, "{}", s05 / cla);
+    }
+
+    #[test]
+    fn centre_of_pressure_quarter_chord_to_centroid() {
+        let m = AnalyticPlate::default();
+        assert_relative_eq!(m.coefficients(0.0, 0.0, 2.0).centre_of_pressure, 0.25);
+        assert_relative_eq!(m.coefficients(PI / 4.0, 0.0, 2.0).centre_of_pressure, 0.125);
+        assert!(m.coefficients(FRAC_PI_2, 0.0, 2.0).centre_of_pressure.abs() < 1e-16);
+    }
+
+    #[test]
+    fn hand_worked_mid_value() {
+        // ε = 30°, AR = 1: C_Lα = 2π/3, k = 2π/3.51; C_N = 1.17 tanh(k π/6)/tanh(k π/2).
+        let k = 2.0 * PI / 3.0 / 1.17;
+        let expected = 1.17 * (k * PI / 6.0).tanh() / (k * PI / 2.0).tanh();
+        let got = AnalyticPlate::default().coefficients(PI / 6.0, 1.0, 1.0).normal;
+        assert_relative_eq!(got, expected, max_relative = 1e-14);
+        // the same number computed independently (Python): 0.864972070441649
+        assert!((got - 0.864_972_070_441_649).abs() < 1e-12, "{got}");
+    }
+}

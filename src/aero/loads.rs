@@ -1,0 +1,224 @@
+//! Normal force, rotational ΔC_N, centre-of-pressure and damping moments (PHYSICS.md §4).
+
+use super::coefficients::{lift_slope, CoefficientModel};
+use super::flow::FlowAngles;
+use super::sgn;
+use crate::environment::{AeroOptions, Environment};
+use crate::plate::Plate;
+use glam::DVec3;
+
+/// Aerodynamic loads on the plate in body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyLoads {
+    /// Normal force F_X along the body normal X_p, N (F_Y = F_Z = 0).
+    pub normal_force: f64,
+    /// Total moment M_p = M_E + M_D about the centroid, body axes, N m.
+    pub moment: DVec3,
+    /// Static normal-force coefficient C_N used.
+    pub c_n: f64,
+    /// Rotational correction ΔC_N used (0 when switched off).
+    pub delta_c_n: f64,
+}
+
+/// Rate of the angle of attack due to the body's rotation, ε̇ (rad/s).
+///
+/// With U̇_p = −ω × U_p, ṡ = (u_Y u̇_Y + u_Z u̇_Z)/s and ε̇ = (s sgn(u_X) u̇_X − |u_X| ṡ)/V²;
+/// zero when s = 0 or V = 0.
+#[inline]
+pub fn epsilon_rate(u_body: DVec3, omega: DVec3) -> f64 {
+    let s = (u_body.y * u_body.y + u_body.z * u_body.z).sqrt();
+    let v2 = u_body.length_squared();
+    if s == 0.0 || v2 == 0.0 {
+        return 0.0;
+    }
+    let du = -omega.cross(u_body);
+    let s_dot = (u_body.y * du.y + u_body.z * du.z) / s;
+    (s * sgn(u_body.x) * du.x - u_body.x.abs() * s_dot) / v2
+}
+
+/// Rotational correction of Eq. 10:
+/// ΔC_N = sgn(ε̇ cos ε) · 2π/(1 + 2/AR) · min(|ε̇ c cos ε / (2V)|, 0.4).
+#[inline]
+pub fn delta_normal_coefficient(flow: &FlowAngles, epsilon_rate: f64) -> f64 {
+    if flow.speed == 0.0 {
+        return 0.0;
+    }
+    let cos_eps = flow.in_plane_speed / flow.speed;
+    let x = epsilon_rate * cos_eps;
+    sgn(x) * lift_slope(flow.aspect_ratio) * (x * flow.chord / (2.0 * flow.speed)).abs().min(0.4)
+}
+
+/// Centre of pressure in body axes: r_cp = h c (0, u_Y, u_Z)/s (zero when s = 0), m.
+#[inline]
+pub fn centre_of_pressure(flow: &FlowAngles, h: f64) -> DVec3 {
+    if flow.in_plane_speed == 0.0 {
+        return DVec3::ZERO;
+    }
+    let d = h * flow.chord / flow.in_plane_speed;
+    DVec3::new(0.0, flow.u_body.y * d, flow.u_body.z * d)
+}
+
+/// Damping moment of Eq. 13 about each body axis:
+/// M_D,i = C_DM,i · ½ ρ_a (V + |ω| ℓ_i/2) · A · ℓ_i² · ω_i, N m.
+#[inline]
+pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3, c_dm: DVec3) -> DVec3 {
+    let l = plate.damping_lengths();
+    let w = omega.length();
+    let q = 0.5 * air_density * plate.area();
+    c_dm * q * (DVec3::splat(speed) + l * (0.5 * w)) * l * l * omega
+}
+
+/// All aerodynamic loads for a body-axis relative velocity `u_body` (plate minus air) and
+/// body angular velocity `omega`.
+#[inline]
+pub fn body_loads<C: CoefficientModel + ?Sized>(
+    plate: &Plate,
+    env: &Environment,
+    options: &AeroOptions,
+    coefficients: &C,
+    u_body: DVec3,
+    omega: DVec3,
+) -> BodyLoads {
+    let flow = FlowAngles::new(u_body, plate);
+    let coef = coefficients.coefficients(flow.epsilon, flow.gamma, flow.aspect_ratio);
+    let delta = if options.rotational_normal_force {
+        delta_normal_coefficient(&flow, epsilon_rate(u_body, omega))
+    } else {
+        0.0
+    };
+    let q = 0.5 * env.air_density * flow.speed * flow.speed * plate.area();
+    let f_x = -sgn(u_body.x) * (coef.normal + delta) * q;
+    let mut moment = DVec3::ZERO;
+    if options.centre_of_pressure_moment {
+        let r = centre_of_pressure(&flow, coef.centre_of_pressure);
+        moment += DVec3::new(0.0, r.z * f_x, -r.y * f_x);
+    }
+    if options.damping_moment {
+        moment += damping_moment(plate, env.air_density, flow.speed, omega, options.damping_coefficients);
+    }
+    BodyLoads {
+        normal_force: f_x,
+        moment,
+        c_n: coef.normal,
+        delta_c_n: delta,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::AnalyticPlate;
+    use approx::assert_relative_eq;
+    use glam::DQuat;
+
+    fn plate() -> Plate {
+        Plate::new(0.01, 1.0, 2.0, 3.0).unwrap()
+    }
+
+    #[test]
+    fn epsilon_rate_matches_finite_difference_of_atan2() {
+        // ε(t) = atan2(|u_X(t)|, s(t)) with U_p(t) = exp(−[ω×] t) U_p(0), differentiate numerically.
+        let omega = DVec3::new(0.7, -1.3, 2.1);
+        for u in [
+            DVec3::new(3.0, 4.0, -2.0),
+            DVec3::new(-3.0, 4.0, 2.0),
+            DVec3::new(3.0, -4.0, -2.0),
+            DVec3::new(-3.0, -4.0, 2.0),
+        ] {
+            let eps = |t: f64| {
+                // body sees the air rotate the opposite way: U_p(t) = q(−ωt) U_p(0)
+                let r = DQuat::from_scaled_axis(-omega * t);
+                let v = r * u;
+                v.x.abs().atan2((v.y * v.y + v.z * v.z).sqrt())
+            };
+            let d = 1e-6;
+            let fd = (eps(d) - eps(-d)) / (2.0 * d);
+            assert_relative_eq!(epsilon_rate(u, omega), fd, max_relative = 1e-7);
+        }
+        assert_eq!(epsilon_rate(DVec3::new(2.0, 0.0, 0.0), omega), 0.0);
+        assert_eq!(epsilon_rate(DVec3::ZERO, omega), 0.0);
+    }
+
+    #[test]
+    fn delta_cn_hand_worked_and_capped() {
+        // u = (3, 4, 0): V = 5, s = 4, cos ε = 0.8, γ = 0 → b = l_Z = 2, AR = 2, c = 1.
+        let u = DVec3::new(3.0, 4.0, 0.0);
+        let flow = FlowAngles::new(u, &plate());
+        // ε̇ = 1 rad/s: |ε̇ c cos ε/(2V)| = 0.08; C_Lα = π → ΔC_N = 0.08 π
+        assert_relative_eq!(delta_normal_coefficient(&flow, 1.0), 0.08 * std::f64::consts::PI, max_relative = 1e-14);
+        assert_relative_eq!(delta_normal_coefficient(&flow, -1.0), -0.08 * std::f64::consts::PI, max_relative = 1e-14);
+        // large rate: capped at 0.4 π
+        assert_relative_eq!(delta_normal_coefficient(&flow, 100.0), 0.4 * std::f64::consts::PI, max_relative = 1e-14);
+        assert_eq!(delta_normal_coefficient(&flow, 0.0), 0.0);
+    }
+
+    #[test]
+    fn centre_of_pressure_points_to_leading_edge_in_all_quadrants() {
+        for (uy, uz) in [(4.0, 3.0), (-4.0, 3.0), (4.0, -3.0), (-4.0, -3.0)] {
+            for ux in [1.0, -1.0] {
+                let u = DVec3::new(ux, uy, uz);
+                let flow = FlowAngles::new(u, &plate());
+                let r = centre_of_pressure(&flow, 0.2);
+                // along (0, u_Y, u_Z)/s at distance h c
+                assert_relative_eq!(r.length(), 0.2 * flow.chord, max_relative = 1e-14);
+                assert_relative_eq!(r.y / r.length(), uy / 5.0, max_relative = 1e-14);
+                assert_relative_eq!(r.z / r.length(), uz / 5.0, max_relative = 1e-14);
+                assert_eq!(r.x, 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn normal_force_opposes_normal_velocity() {
+        let p = plate();
+        let env = Environment::default();
+        let opt = AeroOptions::default();
+        let m = AnalyticPlate::default();
+        for ux in [2.0, -2.0] {
+            let l = body_loads(&p, &env, &opt, &m, DVec3::new(ux, 1.0, 0.5), DVec3::ZERO);
+            assert!(l.normal_force * ux < 0.0);
+            // hand value: ½ ρ V² A C_N
+            let f = FlowAngles::new(DVec3::new(ux, 1.0, 0.5), &p);
+            let cn = m.coefficients(f.epsilon, f.gamma, f.aspect_ratio).normal;
+            assert_relative_eq!(l.normal_force.abs(), 0.5 * 1.225 * 5.25 * 2.0 * cn, max_relative = 1e-14);
+        }
+        // edge-on flow: no normal force, sgn(0) = 0
+        let l = body_loads(&p, &env, &opt, &m, DVec3::new(0.0, 3.0, 0.0), DVec3::ZERO);
+        assert_eq!(l.normal_force, 0.0);
+    }
+
+    #[test]
+    fn cp_moment_is_r_cross_f() {
+        let p = plate();
+        let env = Environment::default();
+        let opt = AeroOptions {
+            damping_moment: false,
+            rotational_normal_force: false,
+            ..Default::default()
+        };
+        let m = AnalyticPlate::default();
+        for u in [DVec3::new(1.0, 2.0, -3.0), DVec3::new(-1.0, -2.0, 3.0), DVec3::new(-2.0, 1.0, 1.0)] {
+            let l = body_loads(&p, &env, &opt, &m, u, DVec3::ZERO);
+            let f = FlowAngles::new(u, &p);
+            let r = centre_of_pressure(&f, m.coefficients(f.epsilon, f.gamma, f.aspect_ratio).centre_of_pressure);
+            let expect = r.cross(DVec3::new(l.normal_force, 0.0, 0.0));
+            assert!((l.moment - expect).length() < 1e-12 * expect.length().max(1.0));
+        }
+    }
+
+    #[test]
+    fn damping_hand_worked() {
+        // plate l_Y = 1, l_Z = 2: ℓ = (√5, 2, 1), A = 2; ρ = 1.225; V = 3; ω = (0, 0, 2) → |ω| = 2.
+        let m = damping_moment(&plate(), 1.225, 3.0, DVec3::new(0.0, 0.0, 2.0), DVec3::new(-0.01, -0.185, -0.2));
+        // M_Z = −0.2 · ½ · 1.225 · (3 + 2·1/2) · 2 · 1 · 2 = −1.96
+        assert_relative_eq!(m.z, -1.96, max_relative = 1e-14);
+        assert_eq!((m.x, m.y), (0.0, 0.0));
+        // opposes rotation about every axis
+        let w = DVec3::new(1.0, -2.0, 0.5);
+        let m = damping_moment(&plate(), 1.225, 3.0, w, DVec3::new(-0.01, -0.185, -0.2));
+        assert!(m.x * w.x < 0.0 && m.y * w.y < 0.0 && m.z * w.z < 0.0);
+        // M_X = −0.01 · ½ · 1.225 (3 + |ω| √5/2) · 2 · 5 · 1
+        let wn = w.length();
+        assert_relative_eq!(m.x, -0.01 * 0.5 * 1.225 * (3.0 + wn * 5f64.sqrt() / 2.0) * 2.0 * 5.0, max_relative = 1e-14);
+    }
+}

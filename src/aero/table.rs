@@ -1,0 +1,317 @@
+//! Gridded coefficient table over (ε, γ) in degrees, bilinear interpolation, CSV I/O.
+
+use super::coefficients::{AeroCoefficients, CoefficientModel};
+use super::flow::FlowAngles;
+use crate::error::TableError;
+use crate::plate::Plate;
+use glam::DVec3;
+use std::fmt::Write as _;
+
+/// The CSV header a table file must start with.
+pub const CSV_HEADER: &str = "epsilon_deg,gamma_deg,c_n,h";
+
+/// C_N and h on a rectangular grid of (ε, γ) nodes in degrees covering [0, 90] × [0, 90],
+/// interpolated bilinearly. The aspect-ratio argument of [`CoefficientModel`] is ignored:
+/// a table is made for one plate geometry (its AR(γ) is baked into the data).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct CoefficientTable {
+    epsilon_deg: Vec<f64>,
+    gamma_deg: Vec<f64>,
+    /// Row-major: index `i * gamma_deg.len() + j` for (epsilon_deg[i], gamma_deg[j]).
+    c_n: Vec<f64>,
+    h: Vec<f64>,
+}
+
+impl CoefficientTable {
+    /// Builds a table from node rows `(epsilon_deg, gamma_deg, c_n, h)` in any order.
+    ///
+    /// Errors: non-finite values, duplicate nodes, holes in the rectangular grid, fewer than
+    /// two nodes on an axis, or an axis that does not cover [0, 90].
+    pub fn from_nodes(rows: &[(f64, f64, f64, f64)]) -> Result<Self, TableError> {
+        Self::from_numbered(rows.iter().map(|&r| (0usize, r)))
+    }
+
+    fn from_numbered(
+        rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone,
+    ) -> Result<Self, TableError> {
+        for (_, (e, g, c, h)) in rows.clone() {
+            for (column, value) in [("epsilon_deg", e), ("gamma_deg", g), ("c_n", c), ("h", h)] {
+                if !value.is_finite() {
+                    return Err(TableError::NonFinite {
+                        column,
+                        value,
+                        epsilon_deg: e,
+                        gamma_deg: g,
+                    });
+                }
+            }
+        }
+        let axis = |name: &'static str, pick: fn(&(f64, f64, f64, f64)) -> f64| {
+            let mut v: Vec<f64> = rows.clone().map(|(_, r)| pick(&r)).collect();
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+            if v.len() < 2 {
+                return Err(TableError::TooFewNodes { axis: name, count: v.len() });
+            }
+            if v[0] > 0.0 || v[v.len() - 1] < 90.0 {
+                return Err(TableError::Coverage {
+                    axis: name,
+                    min: v[0],
+                    max: v[v.len() - 1],
+                });
+            }
+            Ok(v)
+        };
+        let eps = axis("epsilon_deg", |r| r.0)?;
+        let gam = axis("gamma_deg", |r| r.1)?;
+        let n = eps.len() * gam.len();
+        let mut c_n = vec![f64::NAN; n];
+        let mut h = vec![f64::NAN; n];
+        let mut seen = vec![false; n];
+        for (line, (e, g, c, hh)) in rows {
+            let i = eps.partition_point(|&x| x < e);
+            let j = gam.partition_point(|&x| x < g);
+            let k = i * gam.len() + j;
+            if seen[k] {
+                return Err(TableError::Duplicate {
+                    epsilon_deg: e,
+                    gamma_deg: g,
+                    line,
+                });
+            }
+            seen[k] = true;
+            c_n[k] = c;
+            h[k] = hh;
+        }
+        if let Some(k) = seen.iter().position(|s| !s) {
+            return Err(TableError::Hole {
+                epsilon_deg: eps[k / gam.len()],
+                gamma_deg: gam[k % gam.len()],
+            });
+        }
+        Ok(Self {
+            epsilon_deg: eps,
+            gamma_deg: gam,
+            c_n,
+            h,
+        })
+    }
+
+    /// Samples `model` for `plate` at every node of the grid `epsilon_deg × gamma_deg`
+    /// (degrees), passing the plate's AR(γ) to the model.
+    pub fn sample<M: CoefficientModel + ?Sized>(
+        model: &M,
+        plate: &Plate,
+        epsilon_deg: &[f64],
+        gamma_deg: &[f64],
+    ) -> Result<Self, TableError> {
+        let mut rows = Vec::with_capacity(epsilon_deg.len() * gamma_deg.len());
+        for &e in epsilon_deg {
+            for &g in gamma_deg {
+                let gr = g.to_radians();
+                let ar = FlowAngles::new(DVec3::new(0.0, gr.cos(), gr.sin()), plate).aspect_ratio;
+                let c = model.coefficients(e.to_radians(), gr, ar);
+                rows.push((e, g, c.normal, c.centre_of_pressure));
+            }
+        }
+        Self::from_nodes(&rows)
+    }
+
+    /// Uniform grid with the given spacing in degrees from 0 to 90 inclusive
+    /// (e.g. `uniform_axis(1.0)` has 91 nodes).
+    pub fn uniform_axis(step_deg: f64) -> Vec<f64> {
+        let n = (90.0 / step_deg).round() as usize;
+        (0..=n).map(|i| (i as f64 * step_deg).min(90.0)).collect()
+    }
+
+    /// Parses CSV text: header `epsilon_deg,gamma_deg,c_n,h`, then one row per node.
+    /// Blank lines and lines starting with `#` are ignored.
+    pub fn from_csv_str(text: &str) -> Result<Self, TableError> {
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        match lines.next() {
+            Some((_, l)) if l.split(',').map(str::trim).eq(CSV_HEADER.split(',')) => {}
+            Some((line, l)) => {
+                return Err(TableError::Header {
+                    line,
+                    found: l.to_string(),
+                })
+            }
+            None => {
+                return Err(TableError::Header {
+                    line: 1,
+                    found: String::new(),
+                })
+            }
+        }
+        let mut rows = Vec::new();
+        for (line, l) in lines {
+            let fields: Vec<&str> = l.split(',').map(str::trim).collect();
+            if fields.len() != 4 {
+                return Err(TableError::Malformed {
+                    line,
+                    message: format!("expected 4 fields, found {}", fields.len()),
+                });
+            }
+            let mut v = [0.0; 4];
+            for (k, f) in fields.iter().enumerate() {
+                v[k] = f.parse::<f64>().map_err(|_| TableError::Malformed {
+                    line,
+                    message: format!("field {} `{f}` is not a number", k + 1),
+                })?;
+            }
+            rows.push((line, (v[0], v[1], v[2], v[3])));
+        }
+        Self::from_numbered(rows.iter().copied())
+    }
+
+    /// Reads a CSV file (see [`from_csv_str`](Self::from_csv_str)).
+    pub fn from_csv_path(path: impl AsRef<std::path::Path>) -> Result<Self, TableError> {
+        let p = path.as_ref();
+        let text = std::fs::read_to_string(p).map_err(|e| TableError::Io {
+            path: p.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_csv_str(&text)
+    }
+
+    /// Writes the table as CSV (header, then rows in ε-major order). Values use Rust's
+    /// shortest round-trip formatting, so [`from_csv_str`](Self::from_csv_str) reproduces
+    /// the table exactly.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::with_capacity(32 * self.c_n.len());
+        s.push_str(CSV_HEADER);
+        s.push('\n');
+        for (i, e) in self.epsilon_deg.iter().enumerate() {
+            for (j, g) in self.gamma_deg.iter().enumerate() {
+                let k = i * self.gamma_deg.len() + j;
+                let _ = writeln!(s, "{e},{g},{},{}", self.c_n[k], self.h[k]);
+            }
+        }
+        s
+    }
+
+    /// ε nodes, degrees, ascending.
+    pub fn epsilon_nodes(&self) -> &[f64] {
+        &self.epsilon_deg
+    }
+    /// γ nodes, degrees, ascending.
+    pub fn gamma_nodes(&self) -> &[f64] {
+        &self.gamma_deg
+    }
+
+    #[inline]
+    fn cell(nodes: &[f64], x: f64) -> (usize, f64) {
+        // Index i with nodes[i] <= x <= nodes[i+1], clamped to the grid (the grid covers
+        // [0, 90] and the flow angles never leave it, up to rounding).
+        let n = nodes.len();
+        let i = nodes.partition_point(|&v| v <= x).clamp(1, n - 1) - 1;
+        let t = (x - nodes[i]) / (nodes[i + 1] - nodes[i]);
+        (i, t)
+    }
+}
+
+impl CoefficientModel for CoefficientTable {
+    #[inline]
+    fn coefficients(&self, epsilon: f64, gamma: f64, _aspect_ratio: f64) -> AeroCoefficients {
+        let (i, t) = Self::cell(&self.epsilon_deg, epsilon.to_degrees());
+        let (j, u) = Self::cell(&self.gamma_deg, gamma.to_degrees());
+        let ng = self.gamma_deg.len();
+        let k00 = i * ng + j;
+        let k10 = k00 + ng;
+        let bil = |v: &[f64]| {
+            (1.0 - t) * ((1.0 - u) * v[k00] + u * v[k00 + 1]) + t * ((1.0 - u) * v[k10] + u * v[k10 + 1])
+        };
+        AeroCoefficients {
+            normal: bil(&self.c_n),
+            centre_of_pressure: bil(&self.h),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::AnalyticPlate;
+    use approx::assert_relative_eq;
+
+    fn tiny() -> String {
+        "epsilon_deg,gamma_deg,c_n,h\n0,0,0,0.25\n0,90,0.1,0.25\n90,0,1.2,0\n90,90,1.0,0\n".into()
+    }
+
+    #[test]
+    fn bilinear_by_hand() {
+        let t = CoefficientTable::from_csv_str(&tiny()).unwrap();
+        // centre of the cell: mean of the four corners
+        let c = t.coefficients(45f64.to_radians(), 45f64.to_radians(), 1.0);
+        assert_relative_eq!(c.normal, (0.0 + 0.1 + 1.2 + 1.0) / 4.0, max_relative = 1e-14);
+        assert_relative_eq!(c.centre_of_pressure, 0.125, max_relative = 1e-14);
+        // ε = 30°, γ = 0: 1/3 of the way from 0 to 1.2
+        let c = t.coefficients(30f64.to_radians(), 0.0, 1.0);
+        assert_relative_eq!(c.normal, 0.4, max_relative = 1e-13);
+        // corners exactly
+        let c = t.coefficients(std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, 1.0);
+        assert_relative_eq!(c.normal, 1.0, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn csv_round_trip_is_exact() {
+        let p = Plate::roof_sheathing();
+        let axis = CoefficientTable::uniform_axis(5.0);
+        let t = CoefficientTable::sample(&AnalyticPlate::default(), &p, &axis, &axis).unwrap();
+        let back = CoefficientTable::from_csv_str(&t.to_csv()).unwrap();
+        assert_eq!(t, back);
+        // rows in reverse order give the same table
+        let csv = t.to_csv();
+        let mut lines: Vec<&str> = csv.lines().collect();
+        lines[1..].reverse();
+        assert_eq!(CoefficientTable::from_csv_str(&lines.join("\n")).unwrap(), t);
+    }
+
+    #[test]
+    fn table_reproduces_analytic_at_nodes_and_closely_between() {
+        let p = Plate::roof_sheathing();
+        let m = AnalyticPlate::default();
+        let axis = CoefficientTable::uniform_axis(1.0);
+        let t = CoefficientTable::sample(&m, &p, &axis, &axis).unwrap();
+        let mut worst: f64 = 0.0;
+        for i in 0..=180 {
+            for j in 0..=18 {
+                let (e, g) = ((i as f64 * 0.5).to_radians(), (j as f64 * 5.0 + 0.37).min(90.0).to_radians());
+                let ar = FlowAngles::new(DVec3::new(0.0, g.cos(), g.sin()), &p).aspect_ratio;
+                let a = m.coefficients(e, g, ar);
+                let b = t.coefficients(e, g, ar);
+                worst = worst.max((a.normal - b.normal).abs());
+            }
+        }
+        assert!(worst < 2e-3, "worst |ΔC_N| = {worst}");
+    }
+
+    #[test]
+    fn malformed_inputs_are_errors() {
+        use TableError::*;
+        let cases: Vec<(String, fn(&TableError) -> bool)> = vec![
+            ("".into(), |e| matches!(e, Header { .. })),
+            ("eps,gamma,cn,h\n0,0,0,0".into(), |e| matches!(e, Header { .. })),
+            ("epsilon_deg,gamma_deg,c_n,h\n".into(), |e| matches!(e, TooFewNodes { count: 0, .. })),
+            (tiny().replace("0,90,0.1,0.25", "0,90,abc,0.25"), |e| matches!(e, Malformed { line: 3, .. })),
+            (tiny().replace("0,90,0.1,0.25", "0,90,0.1"), |e| matches!(e, Malformed { line: 3, .. })),
+            (tiny().replace("0,90,0.1,0.25", "0,90,NaN,0.25"), |e| matches!(e, NonFinite { column: "c_n", .. })),
+            (tiny().replace("0,90,0.1,0.25\n", ""), |e| matches!(e, Hole { .. })),
+            (tiny() + "90,90,1.0,0\n", |e| matches!(e, Duplicate { line: 6, .. })),
+            (tiny().replace("90,", "80,"), |e| matches!(e, Coverage { axis: "epsilon_deg", .. })),
+        ];
+        for (text, ok) in cases {
+            let e = CoefficientTable::from_csv_str(&text).unwrap_err();
+            assert!(ok(&e), "{text:?} gave {e:?}");
+        }
+        assert!(matches!(
+            CoefficientTable::from_csv_path("/definitely/not/here.csv"),
+            Err(TableError::Io { .. })
+        ));
+    }
+}

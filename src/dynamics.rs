@@ -1,0 +1,174 @@
+//! The state derivative of PHYSICS.md §2: Newton–Euler with quaternion kinematics.
+
+use crate::aero::{body_loads, BodyLoads, CoefficientModel};
+use crate::environment::{AeroOptions, Environment};
+use crate::plate::Plate;
+use crate::state::RigidState;
+use glam::{DQuat, DVec3};
+
+/// Time derivative of a [`RigidState`] (same layout: ẋ, v̇, q̇ as a 4-vector, ω̇).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateDerivative {
+    /// ẋ = v, m/s.
+    pub position: DVec3,
+    /// v̇, m/s².
+    pub velocity: DVec3,
+    /// q̇ = ½ q̂ ⊗ (0, ω), 1/s (not a rotation).
+    pub orientation: DQuat,
+    /// ω̇ (body axes), rad/s².
+    pub angular_velocity: DVec3,
+}
+
+impl RigidState {
+    /// `self + h · k`, component-wise over the 13 numbers (the quaternion is not
+    /// renormalised: RK4 stage quaternions are not unit).
+    #[inline]
+    pub fn add_scaled(&self, h: f64, k: &StateDerivative) -> RigidState {
+        RigidState {
+            position: self.position + k.position * h,
+            velocity: self.velocity + k.velocity * h,
+            orientation: self.orientation + k.orientation * h,
+            angular_velocity: self.angular_velocity + k.angular_velocity * h,
+        }
+    }
+}
+
+/// Everything constant during a flight that the right-hand side needs: plate, air,
+/// gravity, model switches and coefficients (inertia precomputed).
+#[derive(Debug, Clone)]
+pub struct FlightModel<C> {
+    plate: Plate,
+    environment: Environment,
+    aero: AeroOptions,
+    coefficients: C,
+    inertia: DVec3,
+}
+
+impl<C: CoefficientModel> FlightModel<C> {
+    /// Bundles the flight's constant inputs.
+    pub fn new(plate: Plate, environment: Environment, aero: AeroOptions, coefficients: C) -> Self {
+        Self {
+            inertia: plate.inertia(),
+            plate,
+            environment,
+            aero,
+            coefficients,
+        }
+    }
+
+    /// The plate.
+    pub fn plate(&self) -> &Plate {
+        &self.plate
+    }
+    /// Air and gravity.
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+    /// Model switches.
+    pub fn aero_options(&self) -> &AeroOptions {
+        &self.aero
+    }
+    /// The coefficient model.
+    pub fn coefficients(&self) -> &C {
+        &self.coefficients
+    }
+
+    /// Aerodynamic loads (body axes) at `state` in the global wind `wind` (m/s).
+    #[inline]
+    pub fn loads(&self, state: &RigidState, wind: DVec3) -> BodyLoads {
+        let q = state.orientation.normalize();
+        let u_body = q.conjugate() * (state.velocity - wind);
+        body_loads(
+            &self.plate,
+            &self.environment,
+            &self.aero,
+            &self.coefficients,
+            u_body,
+            state.angular_velocity,
+        )
+    }
+
+    /// Right-hand side f(s) in the global wind `wind` (m/s):
+    /// ẋ = v; m v̇ = q̂ F_p q̂⁻¹ − m g y; q̇ = ½ q̂ ⊗ (0, ω); I ω̇ = M_p − ω × (I ω),
+    /// with q̂ = q/|q| used everywhere.
+    #[inline]
+    pub fn derivative(&self, state: &RigidState, wind: DVec3) -> StateDerivative {
+        let q = state.orientation.normalize();
+        let w = state.angular_velocity;
+        let u_body = q.conjugate() * (state.velocity - wind);
+        let loads = body_loads(&self.plate, &self.environment, &self.aero, &self.coefficients, u_body, w);
+        let m = self.plate.mass();
+        let force = q * DVec3::new(loads.normal_force, 0.0, 0.0);
+        let accel = force / m - DVec3::new(0.0, self.environment.gravity, 0.0);
+        let q_dot = q * DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * 0.5;
+        let iw = self.inertia * w;
+        let w_dot = (loads.moment - w.cross(iw)) / self.inertia;
+        StateDerivative {
+            position: state.velocity,
+            velocity: accel,
+            orientation: q_dot,
+            angular_velocity: w_dot,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::AnalyticPlate;
+    use approx::assert_relative_eq;
+
+    fn model(env: Environment) -> FlightModel<AnalyticPlate> {
+        FlightModel::new(Plate::roof_sheathing(), env, AeroOptions::default(), AnalyticPlate::default())
+    }
+
+    #[test]
+    fn vacuum_is_ballistic_and_euler_torque_free() {
+        let m = model(Environment::vacuum());
+        let s = RigidState {
+            position: DVec3::new(1.0, 2.0, 3.0),
+            velocity: DVec3::new(4.0, -1.0, 0.5),
+            orientation: DQuat::from_rotation_y(0.3) * 2.0, // not unit: must be normalised inside
+            angular_velocity: DVec3::new(1.0, 2.0, 3.0),
+        };
+        let d = m.derivative(&s, DVec3::new(30.0, 0.0, 0.0));
+        assert_eq!(d.position, s.velocity);
+        assert_relative_eq!(d.velocity.y, -9.81);
+        assert_eq!(d.velocity.x, 0.0);
+        // Euler's equations by hand: I_X ω̇_X = (I_Y − I_Z) ω_Y ω_Z, etc.
+        let i = Plate::roof_sheathing().inertia();
+        let w = s.angular_velocity;
+        let expect = DVec3::new(
+            (i.y - i.z) * w.y * w.z / i.x,
+            (i.z - i.x) * w.z * w.x / i.y,
+            (i.x - i.y) * w.x * w.y / i.z,
+        );
+        assert!((d.angular_velocity - expect).length() < 1e-12);
+        // q̇ = ½ W'(q)ᵀ ω (paper's Eq. 7–8 matrix form) with q̂ = q/|q|
+        let q = DQuat::from_rotation_y(0.3);
+        let (q0, q1, q2, q3) = (q.w, q.x, q.y, q.z);
+        let qd = [
+            0.5 * (-q1 * w.x - q2 * w.y - q3 * w.z),
+            0.5 * (q0 * w.x - q3 * w.y + q2 * w.z),
+            0.5 * (q3 * w.x + q0 * w.y - q1 * w.z),
+            0.5 * (-q2 * w.x + q1 * w.y + q0 * w.z),
+        ];
+        let got = [d.orientation.w, d.orientation.x, d.orientation.y, d.orientation.z];
+        for k in 0..4 {
+            assert_relative_eq!(got[k], qd[k], epsilon = 1e-15);
+        }
+    }
+
+    #[test]
+    fn face_on_drag_by_hand() {
+        // Plate normal along +x (identity), at rest, wind 20 m/s along +x: U_p = (−20, 0, 0),
+        // ε = 90°, C_N = 1.17, F_X = +1.17 · ½ · 1.225 · 400 · 2.88 → pushes downwind.
+        let m = model(Environment { air_density: 1.225, gravity: 0.0 });
+        let s = RigidState::at_rest(DVec3::new(0.0, 10.0, 0.0), DQuat::IDENTITY);
+        let d = m.derivative(&s, DVec3::new(20.0, 0.0, 0.0));
+        let f = 1.17 * 0.5 * 1.225 * 400.0 * 2.88;
+        assert_relative_eq!(d.velocity.x, f / 21.9456, max_relative = 1e-13);
+        assert!(d.velocity.y.abs() < 1e-14 && d.velocity.z.abs() < 1e-14);
+        assert_eq!(d.angular_velocity, DVec3::ZERO);
+    }
+}

@@ -1,0 +1,73 @@
+//! Air, gravity and the aerodynamic model switches (PHYSICS.md §1, §4).
+
+use crate::error::{finite, finite_vec, non_negative, Result};
+use glam::DVec3;
+
+/// Physical surroundings of a flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Environment {
+    /// Air density ρ_a, kg/m³ (default 1.225). Zero switches all aerodynamics off.
+    pub air_density: f64,
+    /// Gravitational acceleration g, m/s², acting along −y (default 9.81).
+    pub gravity: f64,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self {
+            air_density: 1.225,
+            gravity: 9.81,
+        }
+    }
+}
+
+impl Environment {
+    /// Vacuum with gravity: ρ_a = 0, g = 9.81 (free-fall tests).
+    pub fn vacuum() -> Self {
+        Self {
+            air_density: 0.0,
+            gravity: 9.81,
+        }
+    }
+
+    /// Checks ρ_a ≥ 0 and g finite.
+    pub fn validate(&self) -> Result<()> {
+        non_negative("environment.air_density", self.air_density)?;
+        finite("environment.gravity", self.gravity)?;
+        Ok(())
+    }
+}
+
+/// Switches for the parts of the aerodynamic model, all on by default.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AeroOptions {
+    /// Rotational correction ΔC_N of Eq. 10 (the Magnus-like force).
+    pub rotational_normal_force: bool,
+    /// Moment of the normal force about the centroid through the centre of pressure.
+    pub centre_of_pressure_moment: bool,
+    /// Damping moment of Eq. 13.
+    pub damping_moment: bool,
+    /// Damping coefficients C_DM about the body axes (X, Y, Z); default (−0.01, −0.185, −0.2).
+    pub damping_coefficients: DVec3,
+}
+
+impl Default for AeroOptions {
+    fn default() -> Self {
+        Self {
+            rotational_normal_force: true,
+            centre_of_pressure_moment: true,
+            damping_moment: true,
+            damping_coefficients: DVec3::new(-0.01, -0.185, -0.2),
+        }
+    }
+}
+
+impl AeroOptions {
+    /// Checks the damping coefficients are finite.
+    pub fn validate(&self) -> Result<()> {
+        finite_vec("aero_options.damping_coefficients", self.damping_coefficients)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,184 @@
+//! Typed errors. Every variant names the offending parameter and value.
+
+use thiserror::Error;
+
+/// Convenience alias used throughout the crate.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Everything that can go wrong when configuring or running a flight.
+///
+/// The enum is `#[non_exhaustive]`: new failure modes may be added in minor releases.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A numeric parameter is out of its domain (non-finite, non-positive, ...).
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// Name of the parameter, as spelled in the API (e.g. `"time_step"`).
+        name: &'static str,
+        /// The rejected value (integers and flags are converted to `f64`).
+        value: f64,
+        /// What the parameter must satisfy.
+        reason: &'static str,
+    },
+    /// A required builder input was not given.
+    #[error("missing required parameter `{name}`")]
+    Missing {
+        /// Name of the missing parameter.
+        name: &'static str,
+    },
+    /// The flight starts at or below the ground plane.
+    #[error("start height y = {y} m is not above the ground y_g = {ground} m")]
+    StartBelowGround {
+        /// Start height of the centroid, m.
+        y: f64,
+        /// Ground height, m.
+        ground: f64,
+    },
+    /// No impact happened before the simulated-time limit.
+    #[error("no impact before the time limit t_max = {t_max} s")]
+    TimeLimit {
+        /// The time limit, s.
+        t_max: f64,
+    },
+    /// The state became NaN or infinite.
+    #[error("state became non-finite during the step starting at t = {time} s")]
+    NonFinite {
+        /// Start time of the step that produced the non-finite state, s.
+        time: f64,
+    },
+    /// `step()` was called after the flight ended.
+    #[error("the flight has already ended at t = {time} s")]
+    FlightOver {
+        /// Time of the impact, s.
+        time: f64,
+    },
+    /// A coefficient table could not be built or loaded.
+    #[error("coefficient table: {0}")]
+    Table(#[from] TableError),
+}
+
+/// Problems with a gridded coefficient table or its CSV file.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum TableError {
+    /// The CSV has no header or the header is not `epsilon_deg,gamma_deg,c_n,h`.
+    #[error("line {line}: expected header `epsilon_deg,gamma_deg,c_n,h`, found `{found}`")]
+    Header {
+        /// 1-based line number.
+        line: usize,
+        /// The text found instead.
+        found: String,
+    },
+    /// A data row does not have four comma-separated numbers.
+    #[error("line {line}: {message}")]
+    Malformed {
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong with the row.
+        message: String,
+    },
+    /// A value is NaN or infinite.
+    #[error("non-finite `{column}` = {value} at epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg")]
+    NonFinite {
+        /// Column name.
+        column: &'static str,
+        /// The value.
+        value: f64,
+        /// Node angle of attack, degrees.
+        epsilon_deg: f64,
+        /// Node tilt angle, degrees.
+        gamma_deg: f64,
+    },
+    /// The same grid node appears twice.
+    #[error("duplicate node epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg (line {line})")]
+    Duplicate {
+        /// Node angle of attack, degrees.
+        epsilon_deg: f64,
+        /// Node tilt angle, degrees.
+        gamma_deg: f64,
+        /// 1-based line number of the second occurrence (0 when not from a file).
+        line: usize,
+    },
+    /// A node of the rectangular grid is missing.
+    #[error("missing node epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg: the grid has a hole")]
+    Hole {
+        /// Node angle of attack, degrees.
+        epsilon_deg: f64,
+        /// Node tilt angle, degrees.
+        gamma_deg: f64,
+    },
+    /// The grid does not cover [0, 90] degrees on an axis.
+    #[error("axis `{axis}` covers [{min}, {max}] deg, which does not contain [0, 90] deg")]
+    Coverage {
+        /// `"epsilon_deg"` or `"gamma_deg"`.
+        axis: &'static str,
+        /// Smallest node, degrees.
+        min: f64,
+        /// Largest node, degrees.
+        max: f64,
+    },
+    /// Fewer than two nodes on an axis (including an empty table).
+    #[error("axis `{axis}` has {count} node(s); at least 2 are needed")]
+    TooFewNodes {
+        /// `"epsilon_deg"` or `"gamma_deg"`.
+        axis: &'static str,
+        /// Number of distinct nodes.
+        count: usize,
+    },
+    /// Reading the file failed.
+    #[error("cannot read `{path}`: {message}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The operating-system message.
+        message: String,
+    },
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be finite and > 0",
+        })
+    }
+}
+
+/// Checks that `value` is finite and non-negative.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be finite and >= 0",
+        })
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be finite",
+        })
+    }
+}
+
+/// Checks that every component of a vector is finite; reports the first bad one.
+pub(crate) fn finite_vec(name: &'static str, v: glam::DVec3) -> Result<glam::DVec3> {
+    for c in v.to_array() {
+        finite(name, c)?;
+    }
+    Ok(v)
+}

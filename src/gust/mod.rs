@@ -1,0 +1,112 @@
+//! Gust models: dimensionless gust factors added to the mean wind (PHYSICS.md §6).
+//!
+//! A [`GustModel`] is asked for the gust at every RK4 stage, with a [`StageClock`] that says
+//! which step and stage it is, and draws from the flight's own RNG. The wind at that stage is
+//! `W = U_x (1 + δ_u, δ_v, δ_w)` ([`MeanWind::with_gust`](crate::wind::MeanWind::with_gust)).
+//!
+//! * [`NoGust`]: δ = 0 (deterministic flights).
+//! * [`UniformGust`]: the paper's uniform δ_v, δ_w with a [`StagePattern`].
+//! * [`OuGust`]: time-correlated Ornstein–Uhlenbeck gusts (beyond the paper).
+//! * [`GustSpec`]: a serialisable enum of the above, used by scenarios.
+
+mod ou;
+mod uniform;
+
+pub use ou::OuGust;
+pub use uniform::{PaperScheme, StagePattern, UniformGust};
+
+use crate::error::Result;
+use crate::rng::FlightRng;
+use glam::DVec3;
+
+/// Where in the integration a gust is requested.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StageClock {
+    /// Step index n (the step starts at t = n h).
+    pub step: u64,
+    /// RK4 stage, 0..4 (stage i + 1 of PHYSICS.md §6).
+    pub stage: u8,
+    /// Stage time, s: n h, n h + h/2, n h + h/2, n h + h.
+    pub time: f64,
+    /// Time since the previous distinct stage time, s: h/2 at stages 1 and 3, 0 at stages
+    /// 0 and 2 (the first stage of a step shares its time with the last stage of the
+    /// previous one; the two mid stages share theirs).
+    pub elapsed: f64,
+}
+
+/// A source of gust factors for one flight at a time.
+pub trait GustModel {
+    /// Starts a new flight: clears per-flight state (and may draw a stationary start).
+    fn reset(&mut self, rng: &mut FlightRng);
+    /// Gust factors δ = (δ_u, δ_v, δ_w) at `clock`, dimensionless (fractions of U_x).
+    fn gust(&mut self, clock: StageClock, rng: &mut FlightRng) -> DVec3;
+    /// Checks the model's parameters; called by the builders.
+    fn validate(&self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// No gusts: the wind is the mean wind. Draws nothing from the RNG.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct NoGust;
+
+impl GustModel for NoGust {
+    #[inline]
+    fn reset(&mut self, _rng: &mut FlightRng) {}
+    #[inline]
+    fn gust(&mut self, _clock: StageClock, _rng: &mut FlightRng) -> DVec3 {
+        DVec3::ZERO
+    }
+}
+
+impl<G: GustModel + ?Sized> GustModel for Box<G> {
+    fn reset(&mut self, rng: &mut FlightRng) {
+        (**self).reset(rng)
+    }
+    fn gust(&mut self, clock: StageClock, rng: &mut FlightRng) -> DVec3 {
+        (**self).gust(clock, rng)
+    }
+    fn validate(&self) -> Result<()> {
+        (**self).validate()
+    }
+}
+
+/// Serialisable choice of gust model, as used by scenarios and the Monte Carlo engine.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum GustSpec {
+    /// No gusts.
+    None,
+    /// Uniform gust factors with a stage pattern (the paper's model).
+    Uniform(UniformGust),
+    /// Ornstein–Uhlenbeck gusts.
+    OrnsteinUhlenbeck(OuGust),
+}
+
+impl GustModel for GustSpec {
+    #[inline]
+    fn reset(&mut self, rng: &mut FlightRng) {
+        match self {
+            GustSpec::None => {}
+            GustSpec::Uniform(g) => g.reset(rng),
+            GustSpec::OrnsteinUhlenbeck(g) => g.reset(rng),
+        }
+    }
+    #[inline]
+    fn gust(&mut self, clock: StageClock, rng: &mut FlightRng) -> DVec3 {
+        match self {
+            GustSpec::None => DVec3::ZERO,
+            GustSpec::Uniform(g) => g.gust(clock, rng),
+            GustSpec::OrnsteinUhlenbeck(g) => g.gust(clock, rng),
+        }
+    }
+    fn validate(&self) -> Result<()> {
+        match self {
+            GustSpec::None => Ok(()),
+            GustSpec::Uniform(g) => g.validate(),
+            GustSpec::OrnsteinUhlenbeck(g) => g.validate(),
+        }
+    }
+}

@@ -1,0 +1,132 @@
+//! What a flight reports: the impact and the vertical-plane crossings (PHYSICS.md §5).
+
+use crate::plate::Plate;
+use crate::state::canonical;
+use glam::{DQuat, DVec3};
+
+/// The solid surface a flight ended on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum Surface {
+    /// The ground plane y = y_g.
+    Ground,
+}
+
+/// Kinetic energy split into its parts, J.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct KineticEnergy {
+    /// ½ m |v|², J.
+    pub translational: f64,
+    /// ½ ωᵀ I ω (body axes), J.
+    pub rotational: f64,
+}
+
+impl KineticEnergy {
+    /// Translational plus rotational, J.
+    pub fn total(&self) -> f64 {
+        self.translational + self.rotational
+    }
+
+    /// Energy of `plate` moving at `velocity` (m/s) and spinning at body rate `omega` (rad/s).
+    pub fn of(plate: &Plate, velocity: DVec3, omega: DVec3) -> Self {
+        Self {
+            translational: 0.5 * plate.mass() * velocity.length_squared(),
+            rotational: 0.5 * omega.dot(plate.inertia() * omega),
+        }
+    }
+}
+
+/// The first passage of the centroid through a recording plane x = X_k.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PlaneCrossing {
+    /// Index of the plane in the list given to the builder.
+    pub plane: usize,
+    /// The plane's x, m.
+    pub plane_x: f64,
+    /// Crossing time, s.
+    pub time: f64,
+    /// Centroid position at the crossing (x = plane_x up to 1e-15 of a step), m.
+    pub position: DVec3,
+    /// Centroid velocity at the crossing, m/s.
+    pub velocity: DVec3,
+}
+
+/// The state at first contact with a solid surface, located inside the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Contact {
+    /// Which surface.
+    pub surface: Surface,
+    /// Time, s.
+    pub time: f64,
+    /// Centroid position (Hermite interpolant), m.
+    pub position: DVec3,
+    /// Centroid velocity (Hermite derivative), m/s.
+    pub velocity: DVec3,
+    /// Orientation (linear interpolation, renormalised, w ≥ 0).
+    pub orientation: DQuat,
+    /// Body angular velocity (linear interpolation), rad/s.
+    pub angular_velocity: DVec3,
+}
+
+impl Contact {
+    /// Linear quaternion interpolation between consecutive step quaternions, renormalised and
+    /// made canonical.
+    pub(crate) fn lerp_orientation(a: DQuat, b: DQuat, tau: f64) -> DQuat {
+        canonical((a * (1.0 - tau) + b * tau).normalize())
+    }
+}
+
+/// The end of a flight.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Impact {
+    /// Where and how the plate hit.
+    pub contact: Contact,
+    /// |v|, m/s.
+    pub speed: f64,
+    /// Linear momentum magnitude m|v|, kg m/s.
+    pub momentum: f64,
+    /// Kinetic energy at impact.
+    pub kinetic_energy: KineticEnergy,
+    /// First crossings of the recording planes that happened before the impact, in plane
+    /// order (planes never reached are absent).
+    pub crossings: Vec<PlaneCrossing>,
+}
+
+impl Impact {
+    /// Builds the report for `plate` from a contact and the crossings.
+    pub fn new(plate: &Plate, contact: Contact, crossings: Vec<PlaneCrossing>) -> Self {
+        let speed = contact.velocity.length();
+        Self {
+            speed,
+            momentum: plate.mass() * speed,
+            kinetic_energy: KineticEnergy::of(plate, contact.velocity, contact.angular_velocity),
+            contact,
+            crossings,
+        }
+    }
+    /// Impact time, s.
+    pub fn time(&self) -> f64 {
+        self.contact.time
+    }
+    /// Impact position, m.
+    pub fn position(&self) -> DVec3 {
+        self.contact.position
+    }
+    /// Impact velocity, m/s.
+    pub fn velocity(&self) -> DVec3 {
+        self.contact.velocity
+    }
+    /// Orientation at impact (canonical).
+    pub fn orientation(&self) -> DQuat {
+        self.contact.orientation
+    }
+    /// Body angular velocity at impact, rad/s.
+    pub fn angular_velocity(&self) -> DVec3 {
+        self.contact.angular_velocity
+    }
+}

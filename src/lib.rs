@@ -1,0 +1,67 @@
+//! # windborne
+//!
+//! Six-degree-of-freedom flight and Monte Carlo trajectory model of wind-borne plate debris
+//! (roof sheathing panels), after "Numerical simulation of 3-D probabilistic trajectory of
+//! plate-type wind-borne debris" and the specification in `PHYSICS.md`.
+//!
+//! ## Conventions
+//! * SI units throughout; angles in radians in the API (degrees only in presets, tables and
+//!   reports, always with `_deg` in the name).
+//! * Global frame: **x** downwind, **y** up, **z** lateral, right-handed; ground y = y_g.
+//! * Body frame: origin at the centroid, **X_p** the plate normal (thickness l_X), **Y_p**,
+//!   **Z_p** along the edges (l_Y, l_Z).
+//! * Orientation: unit `DQuat` mapping body to global vectors, `x_g = q * x_p` (Hamilton).
+//!   Reported quaternions are canonical (w ≥ 0). Angular velocity is in body axes.
+//! * Integration: classical fixed-step RK4 over 13 numbers with per-evaluation quaternion
+//!   normalisation and end-of-step renormalisation; events located on the cubic Hermite
+//!   interpolant of each step.
+//!
+//! ## Example
+//! ```
+//! use windborne::prelude::*;
+//!
+//! let start = RigidState::at_rest(
+//!     glam::DVec3::new(0.6, 7.56, 3.7),
+//!     RigidState::euler_orientation(0.0, 71.6_f64.to_radians(), 0.0),
+//! );
+//! let mut sim = Simulation::builder()
+//!     .plate(Plate::roof_sheathing())
+//!     .initial_state(start)
+//!     .wind_speed(56.0)
+//!     .time_step(0.01)
+//!     .record_planes(&[20.0, 30.0])
+//!     .build()?;
+//! let impact = sim.run_to_impact()?;
+//! assert!(impact.position().x > 50.0);
+//! println!("landed at x = {:.1} m after {:.2} s, {:.1} m/s", impact.position().x, impact.time(), impact.speed);
+//! # Ok::<(), windborne::Error>(())
+//! ```
+#![deny(missing_docs)]
+
+pub mod aero;
+pub mod dynamics;
+pub mod environment;
+pub mod error;
+pub mod gust;
+pub mod impact;
+pub mod plate;
+pub mod rng;
+pub mod simulation;
+pub mod state;
+pub mod stepper;
+pub mod wind;
+
+pub use error::{Error, Result, TableError};
+
+/// The types most callers need.
+pub mod prelude {
+    pub use crate::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
+    pub use crate::environment::{AeroOptions, Environment};
+    pub use crate::error::{Error, Result};
+    pub use crate::gust::{GustModel, GustSpec, NoGust, OuGust, PaperScheme, StagePattern, UniformGust};
+    pub use crate::impact::{Impact, KineticEnergy, PlaneCrossing, Surface};
+    pub use crate::plate::Plate;
+    pub use crate::simulation::{Simulation, StepEvent};
+    pub use crate::state::RigidState;
+    pub use crate::wind::MeanWind;
+}

@@ -1,0 +1,112 @@
+//! Plate geometry, mass and principal inertia (PHYSICS.md §1).
+
+use crate::error::{positive, Result};
+use glam::DVec3;
+
+/// A thin rectangular plate: thickness `l_x` along the body normal **X_p**, edges `l_y`
+/// along **Y_p** and `l_z` along **Z_p** (all m), mass `m` (kg).
+///
+/// Fields are private so a `Plate` is always valid; construct with [`Plate::new`],
+/// [`Plate::from_density`] or a preset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Plate {
+    l_x: f64,
+    l_y: f64,
+    l_z: f64,
+    mass: f64,
+}
+
+impl Plate {
+    /// Plate of given dimensions (m) and mass (kg); each must be finite and > 0.
+    pub fn new(l_x: f64, l_y: f64, l_z: f64, mass: f64) -> Result<Self> {
+        Ok(Self {
+            l_x: positive("plate.l_x", l_x)?,
+            l_y: positive("plate.l_y", l_y)?,
+            l_z: positive("plate.l_z", l_z)?,
+            mass: positive("plate.mass", mass)?,
+        })
+    }
+
+    /// Plate of given dimensions (m) and material density (kg/m³): m = ρ l_x l_y l_z.
+    pub fn from_density(l_x: f64, l_y: f64, l_z: f64, density: f64) -> Result<Self> {
+        let density = positive("plate.density", density)?;
+        Self::new(l_x, l_y, l_z, density * l_x * l_y * l_z)
+    }
+
+    /// Roof-sheathing panel of Kordi et al. (2010): 12.7 mm × 1.2 m (along the slope) ×
+    /// 2.4 m (along the ridge), plywood at 600 kg/m³ → m = 21.9456 kg.
+    pub fn roof_sheathing() -> Self {
+        Self {
+            l_x: 0.0127,
+            l_y: 1.2,
+            l_z: 2.4,
+            mass: 600.0 * 0.0127 * 1.2 * 2.4,
+        }
+    }
+
+    /// Thickness along the plate normal **X_p**, m.
+    pub fn l_x(&self) -> f64 {
+        self.l_x
+    }
+    /// Edge length along **Y_p**, m.
+    pub fn l_y(&self) -> f64 {
+        self.l_y
+    }
+    /// Edge length along **Z_p**, m.
+    pub fn l_z(&self) -> f64 {
+        self.l_z
+    }
+    /// Mass, kg.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+    /// Face (plan) area A = l_y l_z, m².
+    pub fn area(&self) -> f64 {
+        self.l_y * self.l_z
+    }
+    /// Principal moments of inertia about the body axes (I_X, I_Y, I_Z), kg m²:
+    /// I_X = m(l_Y²+l_Z²)/12, I_Y = m(l_X²+l_Z²)/12, I_Z = m(l_X²+l_Y²)/12.
+    pub fn inertia(&self) -> DVec3 {
+        let (x2, y2, z2) = (self.l_x * self.l_x, self.l_y * self.l_y, self.l_z * self.l_z);
+        DVec3::new(y2 + z2, x2 + z2, x2 + y2) * (self.mass / 12.0)
+    }
+    /// Damping reference lengths ℓ = (√(l_Y²+l_Z²), l_Z, l_Y), m (PHYSICS.md §4).
+    pub fn damping_lengths(&self) -> DVec3 {
+        DVec3::new(self.l_y.hypot(self.l_z), self.l_z, self.l_y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn roof_sheathing_mass_and_inertia_by_hand() {
+        let p = Plate::roof_sheathing();
+        assert_relative_eq!(p.mass(), 21.9456, max_relative = 1e-14);
+        // I_X = 21.9456 (1.44 + 5.76)/12 = 13.16736
+        assert_relative_eq!(p.inertia().x, 13.16736, max_relative = 1e-13);
+        // I_Y = 21.9456 (0.00016129 + 5.76)/12
+        assert_relative_eq!(p.inertia().y, 21.9456 * 5.76016129 / 12.0, max_relative = 1e-13);
+        assert_relative_eq!(p.inertia().z, 21.9456 * 1.44016129 / 12.0, max_relative = 1e-13);
+        assert_relative_eq!(p.area(), 2.88, max_relative = 1e-15);
+    }
+
+    #[test]
+    fn bad_sizes_are_typed_errors() {
+        for (lx, ly, lz, m, name) in [
+            (-1.0, 1.0, 1.0, 1.0, "plate.l_x"),
+            (1.0, 0.0, 1.0, 1.0, "plate.l_y"),
+            (1.0, 1.0, f64::NAN, 1.0, "plate.l_z"),
+            (1.0, 1.0, 1.0, -2.0, "plate.mass"),
+        ] {
+            match Plate::new(lx, ly, lz, m) {
+                Err(crate::Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+                other => panic!("expected error for {name}, got {other:?}"),
+            }
+        }
+        assert!(Plate::from_density(0.01, 1.0, 1.0, f64::INFINITY).is_err());
+    }
+}

@@ -1,0 +1,448 @@
+//! The [`Simulation`] builder and driver: one plate, one flight, stepped or run to impact.
+
+use crate::aero::{AnalyticPlate, CoefficientModel};
+use crate::dynamics::FlightModel;
+use crate::environment::{AeroOptions, Environment};
+use crate::error::{finite, finite_vec, positive, Error, Result};
+use crate::gust::{GustModel, NoGust, StageClock};
+use crate::impact::{Contact, Impact, PlaneCrossing, Surface};
+use crate::plate::Plate;
+use crate::rng::{flight_rng, FlightRng};
+use crate::state::RigidState;
+use crate::stepper::{first_root, rk4_step, HermiteSegment};
+use crate::wind::MeanWind;
+
+/// Default RK4 step, s (the paper's choice).
+pub const DEFAULT_TIME_STEP: f64 = 0.05;
+/// Default simulated-time limit, s.
+pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
+
+/// What one call to [`Simulation::step`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepEvent {
+    /// Advanced one full step; no event.
+    Advanced,
+    /// Advanced one full step and crossed this many recording planes for the first time
+    /// (see [`Simulation::crossings`]).
+    CrossedPlanes(usize),
+    /// Hit the ground inside the step; the flight is over. Crossings in the same step that
+    /// were not later than the impact are included in the report.
+    Impact(Box<Impact>),
+}
+
+/// Builder for a [`Simulation`]. Obtain with [`Simulation::builder`]; every setter is
+/// optional except [`initial_state`](Self::initial_state); [`build`](Self::build) validates.
+#[derive(Debug, Clone)]
+pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
+    plate: Plate,
+    initial: Option<RigidState>,
+    wind: MeanWind,
+    gust: G,
+    coefficients: C,
+    environment: Environment,
+    aero: AeroOptions,
+    time_step: f64,
+    ground_height: f64,
+    time_limit: f64,
+    planes: Vec<f64>,
+    rng: FlightRng,
+}
+
+impl Default for SimulationBuilder {
+    fn default() -> Self {
+        Self {
+            plate: Plate::roof_sheathing(),
+            initial: None,
+            wind: MeanWind::new(0.0),
+            gust: NoGust,
+            coefficients: AnalyticPlate::default(),
+            environment: Environment::default(),
+            aero: AeroOptions::default(),
+            time_step: DEFAULT_TIME_STEP,
+            ground_height: 0.0,
+            time_limit: DEFAULT_TIME_LIMIT,
+            planes: Vec::new(),
+            rng: flight_rng(0, 0),
+        }
+    }
+}
+
+impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
+    /// The plate (default [`Plate::roof_sheathing`]).
+    pub fn plate(mut self, plate: Plate) -> Self {
+        self.plate = plate;
+        self
+    }
+    /// Initial state (required). Must be finite and above the ground.
+    pub fn initial_state(mut self, state: RigidState) -> Self {
+        self.initial = Some(state);
+        self
+    }
+    /// V_H, the reference wind speed, m/s (default 0: still air). The mean wind is r V_H.
+    pub fn wind_speed(mut self, v_h: f64) -> Self {
+        self.wind.reference_speed = v_h;
+        self
+    }
+    /// Flight-wind ratio r = U_x / V_H (default 1).
+    pub fn flight_wind_ratio(mut self, r: f64) -> Self {
+        self.wind.flight_wind_ratio = r;
+        self
+    }
+    /// Mean wind (V_H and r together).
+    pub fn mean_wind(mut self, wind: MeanWind) -> Self {
+        self.wind = wind;
+        self
+    }
+    /// Gust model (default [`NoGust`]).
+    pub fn gust<G2: GustModel>(self, gust: G2) -> SimulationBuilder<G2, C> {
+        SimulationBuilder {
+            plate: self.plate,
+            initial: self.initial,
+            wind: self.wind,
+            gust,
+            coefficients: self.coefficients,
+            environment: self.environment,
+            aero: self.aero,
+            time_step: self.time_step,
+            ground_height: self.ground_height,
+            time_limit: self.time_limit,
+            planes: self.planes,
+            rng: self.rng,
+        }
+    }
+    /// Coefficient model (default [`AnalyticPlate`]).
+    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> SimulationBuilder<G, C2> {
+        SimulationBuilder {
+            plate: self.plate,
+            initial: self.initial,
+            wind: self.wind,
+            gust: self.gust,
+            coefficients,
+            environment: self.environment,
+            aero: self.aero,
+            time_step: self.time_step,
+            ground_height: self.ground_height,
+            time_limit: self.time_limit,
+            planes: self.planes,
+            rng: self.rng,
+        }
+    }
+    /// Air density and gravity (default [`Environment::default`]).
+    pub fn environment(mut self, environment: Environment) -> Self {
+        self.environment = environment;
+        self
+    }
+    /// Aerodynamic model switches (default: all on).
+    pub fn aero_options(mut self, aero: AeroOptions) -> Self {
+        self.aero = aero;
+        self
+    }
+    /// RK4 step h, s (default 0.05).
+    pub fn time_step(mut self, h: f64) -> Self {
+        self.time_step = h;
+        self
+    }
+    /// Ground height y_g, m (default 0).
+    pub fn ground_height(mut self, y_g: f64) -> Self {
+        self.ground_height = y_g;
+        self
+    }
+    /// Simulated-time limit t_max, s (default 60).
+    pub fn time_limit(mut self, t_max: f64) -> Self {
+        self.time_limit = t_max;
+        self
+    }
+    /// Vertical recording planes x = X_k, m (default none; the paper uses 20 and 30).
+    pub fn record_planes(mut self, planes: &[f64]) -> Self {
+        self.planes = planes.to_vec();
+        self
+    }
+    /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
+    /// models draw from it.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.rng = flight_rng(seed, 0);
+        self
+    }
+    /// Uses this RNG for the flight.
+    pub fn rng(mut self, rng: FlightRng) -> Self {
+        self.rng = rng;
+        self
+    }
+
+    /// Validates every input and builds the simulation at t = 0.
+    pub fn build(self) -> Result<Simulation<G, C>> {
+        let initial = self.initial.ok_or(Error::Missing { name: "initial_state" })?;
+        self.environment.validate()?;
+        self.aero.validate()?;
+        self.wind.validate()?;
+        self.gust.validate()?;
+        positive("time_step", self.time_step)?;
+        positive("time_limit", self.time_limit)?;
+        finite("ground_height", self.ground_height)?;
+        for &x in &self.planes {
+            finite("record_planes", x)?;
+        }
+        // The plate is valid by construction (private fields) unless deserialised.
+        Plate::new(self.plate.l_x(), self.plate.l_y(), self.plate.l_z(), self.plate.mass())?;
+        let n = self.planes.len();
+        let mut sim = Simulation {
+            model: FlightModel::new(self.plate, self.environment, self.aero, self.coefficients),
+            gust: self.gust,
+            wind: self.wind,
+            rng: self.rng,
+            h: self.time_step,
+            ground: self.ground_height,
+            t_max: self.time_limit,
+            planes: self.planes,
+            crossings: vec![None; n],
+            state: initial,
+            step_index: 0,
+            contact: None,
+        };
+        sim.restart_with(initial, self.wind, None)?;
+        Ok(sim)
+    }
+}
+
+/// One flight of one plate. Drive it with [`step`](Self::step) or
+/// [`run_to_impact`](Self::run_to_impact); reuse it for another flight with
+/// [`restart`](Self::restart) (no reallocation).
+///
+/// The step loop performs no heap allocation; only the final [`Impact`] report allocates
+/// (its crossing list).
+#[derive(Debug, Clone)]
+pub struct Simulation<G = NoGust, C = AnalyticPlate> {
+    model: FlightModel<C>,
+    gust: G,
+    wind: MeanWind,
+    rng: FlightRng,
+    h: f64,
+    ground: f64,
+    t_max: f64,
+    planes: Vec<f64>,
+    crossings: Vec<Option<PlaneCrossing>>,
+    state: RigidState,
+    step_index: u64,
+    contact: Option<Contact>,
+}
+
+impl Simulation {
+    /// A builder with the defaults: roof-sheathing plate, still air, no gusts, analytic
+    /// coefficients, h = 0.05 s, ground at y = 0, t_max = 60 s, no planes, seed 0.
+    pub fn builder() -> SimulationBuilder {
+        SimulationBuilder::default()
+    }
+}
+
+impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
+    /// Current time t = n h, s.
+    pub fn time(&self) -> f64 {
+        self.step_index as f64 * self.h
+    }
+    /// Number of completed steps.
+    pub fn steps(&self) -> u64 {
+        self.step_index
+    }
+    /// Current state at the end of the last completed step (orientation as integrated;
+    /// use [`RigidState::canonicalized`] for the w ≥ 0 form).
+    pub fn state(&self) -> &RigidState {
+        &self.state
+    }
+    /// The time step h, s.
+    pub fn time_step(&self) -> f64 {
+        self.h
+    }
+    /// The flight model (plate, environment, switches, coefficients).
+    pub fn model(&self) -> &FlightModel<C> {
+        &self.model
+    }
+    /// The mean wind.
+    pub fn mean_wind(&self) -> &MeanWind {
+        &self.wind
+    }
+    /// The recording planes x = X_k, m.
+    pub fn planes(&self) -> &[f64] {
+        &self.planes
+    }
+    /// First crossing of each recording plane so far (`None`: not crossed yet).
+    pub fn crossings(&self) -> &[Option<PlaneCrossing>] {
+        &self.crossings
+    }
+    /// The contact, once the flight has ended.
+    pub fn contact(&self) -> Option<&Contact> {
+        self.contact.as_ref()
+    }
+    /// True once the flight has hit a surface.
+    pub fn is_finished(&self) -> bool {
+        self.contact.is_some()
+    }
+
+    /// Starts a new flight from `initial` in `wind`, drawing from `rng` (the gust model is
+    /// reset with it). Configuration (plate, h, planes, ...) is kept.
+    pub fn restart(&mut self, initial: RigidState, wind: MeanWind, rng: FlightRng) -> Result<()> {
+        self.restart_with(initial, wind, Some(rng))
+    }
+
+    fn restart_with(&mut self, initial: RigidState, wind: MeanWind, rng: Option<FlightRng>) -> Result<()> {
+        wind.validate()?;
+        finite_vec("initial_state.position", initial.position)?;
+        finite_vec("initial_state.velocity", initial.velocity)?;
+        finite_vec("initial_state.angular_velocity", initial.angular_velocity)?;
+        let q = initial.orientation;
+        for c in q.to_array() {
+            finite("initial_state.orientation", c)?;
+        }
+        let norm = q.length();
+        if norm == 0.0 {
+            return Err(Error::InvalidParameter {
+                name: "initial_state.orientation",
+                value: 0.0,
+                reason: "quaternion must have a non-zero norm",
+            });
+        }
+        if initial.position.y <= self.ground {
+            return Err(Error::StartBelowGround {
+                y: initial.position.y,
+                ground: self.ground,
+            });
+        }
+        if let Some(r) = rng {
+            self.rng = r;
+        }
+        self.wind = wind;
+        self.state = RigidState {
+            orientation: q / norm,
+            ..initial
+        };
+        self.step_index = 0;
+        self.contact = None;
+        self.crossings.iter_mut().for_each(|c| *c = None);
+        self.gust.reset(&mut self.rng);
+        Ok(())
+    }
+
+    /// Advances one step (or to the impact inside it). Errors: [`Error::FlightOver`] after
+    /// the impact, [`Error::TimeLimit`] when the step would start at or after t_max,
+    /// [`Error::NonFinite`] when the state turns NaN/inf (the state is left at the start of
+    /// the failed step).
+    pub fn step(&mut self) -> Result<StepEvent> {
+        let before = self.crossings.iter().filter(|c| c.is_some()).count();
+        if self.advance()? {
+            return Ok(StepEvent::Impact(Box::new(self.impact_report())));
+        }
+        let after = self.crossings.iter().filter(|c| c.is_some()).count();
+        Ok(if after > before {
+            StepEvent::CrossedPlanes(after - before)
+        } else {
+            StepEvent::Advanced
+        })
+    }
+
+    /// Runs until the impact and returns its report.
+    pub fn run_to_impact(&mut self) -> Result<Impact> {
+        self.run_to_contact()?;
+        Ok(self.impact_report())
+    }
+
+    /// Runs until the impact, calling `observer(t, state)` at the start, after every full
+    /// step, and once with the impact state (built from the contact). Use it to record a
+    /// trajectory; the plain [`run_to_impact`](Self::run_to_impact) pays nothing for it.
+    pub fn run_observed(&mut self, mut observer: impl FnMut(f64, &RigidState)) -> Result<Impact> {
+        if self.contact.is_none() {
+            observer(self.time(), &self.state);
+        }
+        while !self.advance()? {
+            observer(self.time(), &self.state);
+        }
+        let c = self.contact.expect("advance returned true");
+        observer(
+            c.time,
+            &RigidState {
+                position: c.position,
+                velocity: c.velocity,
+                orientation: c.orientation,
+                angular_velocity: c.angular_velocity,
+            },
+        );
+        Ok(self.impact_report())
+    }
+
+    /// Runs until the impact without building a report (no allocation); the result is in
+    /// [`contact`](Self::contact) and [`crossings`](Self::crossings).
+    pub fn run_to_contact(&mut self) -> Result<Contact> {
+        while !self.advance()? {}
+        Ok(self.contact.expect("advance returned true"))
+    }
+
+    fn impact_report(&self) -> Impact {
+        let contact = self.contact.expect("impact_report after contact");
+        Impact::new(self.model.plate(), contact, self.crossings.iter().flatten().copied().collect())
+    }
+
+    /// One step; returns true when the flight ended inside it.
+    #[inline]
+    fn advance(&mut self) -> Result<bool> {
+        if let Some(c) = &self.contact {
+            return Err(Error::FlightOver { time: c.time });
+        }
+        let t = self.step_index as f64 * self.h;
+        if t >= self.t_max {
+            return Err(Error::TimeLimit { t_max: self.t_max });
+        }
+        let n = self.step_index;
+        let (gust, rng, wind) = (&mut self.gust, &mut self.rng, self.wind);
+        let next = rk4_step(&self.model, &self.state, t, self.h, |stage, time, elapsed| {
+            wind.with_gust(gust.gust(
+                StageClock {
+                    step: n,
+                    stage,
+                    time,
+                    elapsed,
+                },
+                rng,
+            ))
+        });
+        if !next.is_finite() {
+            return Err(Error::NonFinite { time: t });
+        }
+        let seg = HermiteSegment::between(&self.state, &next, self.h);
+        let ground = self.ground;
+        let impact_tau = if next.position.y <= ground && self.state.position.y > ground {
+            first_root(|tau| seg.position(tau).y - ground)
+        } else {
+            None
+        };
+        for (k, &x_k) in self.planes.iter().enumerate() {
+            if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
+                continue;
+            }
+            let Some(tau) = first_root(|tau| x_k - seg.position(tau).x) else {
+                continue;
+            };
+            if impact_tau.is_some_and(|ti| tau > ti) {
+                continue;
+            }
+            self.crossings[k] = Some(PlaneCrossing {
+                plane: k,
+                plane_x: x_k,
+                time: t + tau * self.h,
+                position: seg.position(tau),
+                velocity: seg.velocity(tau),
+            });
+        }
+        if let Some(tau) = impact_tau {
+            self.contact = Some(Contact {
+                surface: Surface::Ground,
+                time: t + tau * self.h,
+                position: seg.position(tau),
+                velocity: seg.velocity(tau),
+                orientation: Contact::lerp_orientation(self.state.orientation, next.orientation, tau),
+                angular_velocity: self.state.angular_velocity.lerp(next.angular_velocity, tau),
+            });
+            return Ok(true);
+        }
+        self.state = next;
+        self.step_index += 1;
+        Ok(false)
+    }
+}
