@@ -96,7 +96,14 @@ impl<C: CoefficientModel> FlightModel<C> {
         let q = state.orientation.normalize();
         let w = state.angular_velocity;
         let u_body = q.conjugate() * (state.velocity - wind);
-        let loads = body_loads(&self.plate, &self.environment, &self.aero, &self.coefficients, u_body, w);
+        let loads = body_loads(
+            &self.plate,
+            &self.environment,
+            &self.aero,
+            &self.coefficients,
+            u_body,
+            w,
+        );
         let m = self.plate.mass();
         let force = q * DVec3::new(loads.normal_force, 0.0, 0.0);
         let accel = force / m - DVec3::new(0.0, self.environment.gravity, 0.0);
@@ -119,7 +126,12 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn model(env: Environment) -> FlightModel<AnalyticPlate> {
-        FlightModel::new(Plate::roof_sheathing(), env, AeroOptions::default(), AnalyticPlate::default())
+        FlightModel::new(
+            Plate::roof_sheathing(),
+            env,
+            AeroOptions::default(),
+            AnalyticPlate::default(),
+        )
     }
 
     #[test]
@@ -163,7 +175,10 @@ mod tests {
     fn face_on_drag_by_hand() {
         // Plate normal along +x (identity), at rest, wind 20 m/s along +x: U_p = (−20, 0, 0),
         // ε = 90°, C_N = 1.17, F_X = +1.17 · ½ · 1.225 · 400 · 2.88 → pushes downwind.
-        let m = model(Environment { air_density: 1.225, gravity: 0.0 });
+        let m = model(Environment {
+            air_density: 1.225,
+            gravity: 0.0,
+        });
         let s = RigidState::at_rest(DVec3::new(0.0, 10.0, 0.0), DQuat::IDENTITY);
         let d = m.derivative(&s, DVec3::new(20.0, 0.0, 0.0));
         let f = 1.17 * 0.5 * 1.225 * 400.0 * 2.88;

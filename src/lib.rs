@@ -46,10 +46,12 @@ pub mod gust;
 pub mod impact;
 pub mod plate;
 pub mod rng;
+pub mod scenario;
 pub mod simulation;
 pub mod state;
 pub mod stepper;
 pub mod wind;
+pub mod wind_speed;
 
 pub use error::{Error, Result, TableError};
 

@@ -376,7 +376,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     fn impact_report(&self) -> Impact {
         let contact = self.contact.expect("impact_report after contact");
-        Impact::new(self.model.plate(), contact, self.crossings.iter().flatten().copied().collect())
+        Impact::new(
+            self.model.plate(),
+            contact,
+            self.crossings.iter().flatten().copied().collect(),
+        )
     }
 
     /// One step; returns true when the flight ended inside it.

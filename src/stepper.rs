@@ -25,17 +25,12 @@ pub fn rk4_step<C: CoefficientModel>(
     let k4 = model.derivative(&state.add_scaled(h, &k3), wind(3, t + h, half));
     let sixth = h / 6.0;
     let mut next = RigidState {
-        position: state.position
-            + (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position) * sixth,
-        velocity: state.velocity
-            + (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) * sixth,
+        position: state.position + (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position) * sixth,
+        velocity: state.velocity + (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) * sixth,
         orientation: state.orientation
             + (k1.orientation + k2.orientation * 2.0 + k3.orientation * 2.0 + k4.orientation) * sixth,
         angular_velocity: state.angular_velocity
-            + (k1.angular_velocity
-                + 2.0 * k2.angular_velocity
-                + 2.0 * k3.angular_velocity
-                + k4.angular_velocity)
+            + (k1.angular_velocity + 2.0 * k2.angular_velocity + 2.0 * k3.angular_velocity + k4.angular_velocity)
                 * sixth,
     };
     next.orientation = next.orientation.normalize();
@@ -132,7 +127,13 @@ mod tests {
         let p = |t: f64| a + b * t + c * t * t + d * t * t * t;
         let v = |t: f64| b + c * (2.0 * t) + d * (3.0 * t * t);
         let (t0, h) = (0.7, 0.25);
-        let seg = HermiteSegment { p0: p(t0), v0: v(t0), p1: p(t0 + h), v1: v(t0 + h), h };
+        let seg = HermiteSegment {
+            p0: p(t0),
+            v0: v(t0),
+            p1: p(t0 + h),
+            v1: v(t0 + h),
+            h,
+        };
         for tau in [0.0, 0.1, 0.5, 0.77, 1.0] {
             assert!((seg.position(tau) - p(t0 + tau * h)).length() < 1e-13);
             assert!((seg.velocity(tau) - v(t0 + tau * h)).length() < 1e-12);

@@ -145,10 +145,22 @@ mod tests {
         let u = DVec3::new(3.0, 4.0, 0.0);
         let flow = FlowAngles::new(u, &plate());
         // ε̇ = 1 rad/s: |ε̇ c cos ε/(2V)| = 0.08; C_Lα = π → ΔC_N = 0.08 π
-        assert_relative_eq!(delta_normal_coefficient(&flow, 1.0), 0.08 * std::f64::consts::PI, max_relative = 1e-14);
-        assert_relative_eq!(delta_normal_coefficient(&flow, -1.0), -0.08 * std::f64::consts::PI, max_relative = 1e-14);
+        assert_relative_eq!(
+            delta_normal_coefficient(&flow, 1.0),
+            0.08 * std::f64::consts::PI,
+            max_relative = 1e-14
+        );
+        assert_relative_eq!(
+            delta_normal_coefficient(&flow, -1.0),
+            -0.08 * std::f64::consts::PI,
+            max_relative = 1e-14
+        );
         // large rate: capped at 0.4 π
-        assert_relative_eq!(delta_normal_coefficient(&flow, 100.0), 0.4 * std::f64::consts::PI, max_relative = 1e-14);
+        assert_relative_eq!(
+            delta_normal_coefficient(&flow, 100.0),
+            0.4 * std::f64::consts::PI,
+            max_relative = 1e-14
+        );
         assert_eq!(delta_normal_coefficient(&flow, 0.0), 0.0);
     }
 
@@ -180,7 +192,11 @@ mod tests {
             // hand value: ½ ρ V² A C_N
             let f = FlowAngles::new(DVec3::new(ux, 1.0, 0.5), &p);
             let cn = m.coefficients(f.epsilon, f.gamma, f.aspect_ratio).normal;
-            assert_relative_eq!(l.normal_force.abs(), 0.5 * 1.225 * 5.25 * 2.0 * cn, max_relative = 1e-14);
+            assert_relative_eq!(
+                l.normal_force.abs(),
+                0.5 * 1.225 * 5.25 * 2.0 * cn,
+                max_relative = 1e-14
+            );
         }
         // edge-on flow: no normal force, sgn(0) = 0
         let l = body_loads(&p, &env, &opt, &m, DVec3::new(0.0, 3.0, 0.0), DVec3::ZERO);
@@ -197,10 +213,17 @@ mod tests {
             ..Default::default()
         };
         let m = AnalyticPlate::default();
-        for u in [DVec3::new(1.0, 2.0, -3.0), DVec3::new(-1.0, -2.0, 3.0), DVec3::new(-2.0, 1.0, 1.0)] {
+        for u in [
+            DVec3::new(1.0, 2.0, -3.0),
+            DVec3::new(-1.0, -2.0, 3.0),
+            DVec3::new(-2.0, 1.0, 1.0),
+        ] {
             let l = body_loads(&p, &env, &opt, &m, u, DVec3::ZERO);
             let f = FlowAngles::new(u, &p);
-            let r = centre_of_pressure(&f, m.coefficients(f.epsilon, f.gamma, f.aspect_ratio).centre_of_pressure);
+            let r = centre_of_pressure(
+                &f,
+                m.coefficients(f.epsilon, f.gamma, f.aspect_ratio).centre_of_pressure,
+            );
             let expect = r.cross(DVec3::new(l.normal_force, 0.0, 0.0));
             assert!((l.moment - expect).length() < 1e-12 * expect.length().max(1.0));
         }
@@ -209,7 +232,13 @@ mod tests {
     #[test]
     fn damping_hand_worked() {
         // plate l_Y = 1, l_Z = 2: ℓ = (√5, 2, 1), A = 2; ρ = 1.225; V = 3; ω = (0, 0, 2) → |ω| = 2.
-        let m = damping_moment(&plate(), 1.225, 3.0, DVec3::new(0.0, 0.0, 2.0), DVec3::new(-0.01, -0.185, -0.2));
+        let m = damping_moment(
+            &plate(),
+            1.225,
+            3.0,
+            DVec3::new(0.0, 0.0, 2.0),
+            DVec3::new(-0.01, -0.185, -0.2),
+        );
         // M_Z = −0.2 · ½ · 1.225 · (3 + 2·1/2) · 2 · 1 · 2 = −1.96
         assert_relative_eq!(m.z, -1.96, max_relative = 1e-14);
         assert_eq!((m.x, m.y), (0.0, 0.0));
@@ -219,6 +248,10 @@ mod tests {
         assert!(m.x * w.x < 0.0 && m.y * w.y < 0.0 && m.z * w.z < 0.0);
         // M_X = −0.01 · ½ · 1.225 (3 + |ω| √5/2) · 2 · 5 · 1
         let wn = w.length();
-        assert_relative_eq!(m.x, -0.01 * 0.5 * 1.225 * (3.0 + wn * 5f64.sqrt() / 2.0) * 2.0 * 5.0, max_relative = 1e-14);
+        assert_relative_eq!(
+            m.x,
+            -0.01 * 0.5 * 1.225 * (3.0 + wn * 5f64.sqrt() / 2.0) * 2.0 * 5.0,
+            max_relative = 1e-14
+        );
     }
 }

@@ -32,9 +32,7 @@ impl CoefficientTable {
         Self::from_numbered(rows.iter().map(|&r| (0usize, r)))
     }
 
-    fn from_numbered(
-        rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone,
-    ) -> Result<Self, TableError> {
+    fn from_numbered(rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone) -> Result<Self, TableError> {
         for (_, (e, g, c, h)) in rows.clone() {
             for (column, value) in [("epsilon_deg", e), ("gamma_deg", g), ("c_n", c), ("h", h)] {
                 if !value.is_finite() {
@@ -52,7 +50,10 @@ impl CoefficientTable {
             v.sort_by(f64::total_cmp);
             v.dedup();
             if v.len() < 2 {
-                return Err(TableError::TooFewNodes { axis: name, count: v.len() });
+                return Err(TableError::TooFewNodes {
+                    axis: name,
+                    count: v.len(),
+                });
             }
             if v[0] > 0.0 || v[v.len() - 1] < 90.0 {
                 return Err(TableError::Coverage {
@@ -223,9 +224,8 @@ impl CoefficientModel for CoefficientTable {
         let ng = self.gamma_deg.len();
         let k00 = i * ng + j;
         let k10 = k00 + ng;
-        let bil = |v: &[f64]| {
-            (1.0 - t) * ((1.0 - u) * v[k00] + u * v[k00 + 1]) + t * ((1.0 - u) * v[k10] + u * v[k10 + 1])
-        };
+        let bil =
+            |v: &[f64]| (1.0 - t) * ((1.0 - u) * v[k00] + u * v[k00 + 1]) + t * ((1.0 - u) * v[k10] + u * v[k10 + 1]);
         AeroCoefficients {
             normal: bil(&self.c_n),
             centre_of_pressure: bil(&self.h),
@@ -281,7 +281,10 @@ mod tests {
         let mut worst: f64 = 0.0;
         for i in 0..=180 {
             for j in 0..=18 {
-                let (e, g) = ((i as f64 * 0.5).to_radians(), (j as f64 * 5.0 + 0.37).min(90.0).to_radians());
+                let (e, g) = (
+                    (i as f64 * 0.5).to_radians(),
+                    (j as f64 * 5.0 + 0.37).min(90.0).to_radians(),
+                );
                 let ar = FlowAngles::new(DVec3::new(0.0, g.cos(), g.sin()), &p).aspect_ratio;
                 let a = m.coefficients(e, g, ar);
                 let b = t.coefficients(e, g, ar);
@@ -294,16 +297,33 @@ mod tests {
     #[test]
     fn malformed_inputs_are_errors() {
         use TableError::*;
-        let cases: Vec<(String, fn(&TableError) -> bool)> = vec![
+        type Check = fn(&TableError) -> bool;
+        let cases: Vec<(String, Check)> = vec![
             ("".into(), |e| matches!(e, Header { .. })),
             ("eps,gamma,cn,h\n0,0,0,0".into(), |e| matches!(e, Header { .. })),
-            ("epsilon_deg,gamma_deg,c_n,h\n".into(), |e| matches!(e, TooFewNodes { count: 0, .. })),
-            (tiny().replace("0,90,0.1,0.25", "0,90,abc,0.25"), |e| matches!(e, Malformed { line: 3, .. })),
-            (tiny().replace("0,90,0.1,0.25", "0,90,0.1"), |e| matches!(e, Malformed { line: 3, .. })),
-            (tiny().replace("0,90,0.1,0.25", "0,90,NaN,0.25"), |e| matches!(e, NonFinite { column: "c_n", .. })),
+            ("epsilon_deg,gamma_deg,c_n,h\n".into(), |e| {
+                matches!(e, TooFewNodes { count: 0, .. })
+            }),
+            (tiny().replace("0,90,0.1,0.25", "0,90,abc,0.25"), |e| {
+                matches!(e, Malformed { line: 3, .. })
+            }),
+            (tiny().replace("0,90,0.1,0.25", "0,90,0.1"), |e| {
+                matches!(e, Malformed { line: 3, .. })
+            }),
+            (tiny().replace("0,90,0.1,0.25", "0,90,NaN,0.25"), |e| {
+                matches!(e, NonFinite { column: "c_n", .. })
+            }),
             (tiny().replace("0,90,0.1,0.25\n", ""), |e| matches!(e, Hole { .. })),
             (tiny() + "90,90,1.0,0\n", |e| matches!(e, Duplicate { line: 6, .. })),
-            (tiny().replace("90,", "80,"), |e| matches!(e, Coverage { axis: "epsilon_deg", .. })),
+            (tiny().replace("90,", "80,"), |e| {
+                matches!(
+                    e,
+                    Coverage {
+                        axis: "epsilon_deg",
+                        ..
+                    }
+                )
+            }),
         ];
         for (text, ok) in cases {
             let e = CoefficientTable::from_csv_str(&text).unwrap_err();

@@ -56,7 +56,7 @@ impl StagePattern {
     /// True when stage `stage` (0..4) of step `step` makes a fresh draw.
     #[inline]
     pub fn draws(&self, step: u64, stage: u8) -> bool {
-        step % u64::from(self.period) == 0 && self.mask[usize::from(stage & 3)]
+        step.is_multiple_of(u64::from(self.period)) && self.mask[usize::from(stage & 3)]
     }
 }
 
@@ -250,15 +250,24 @@ mod tests {
     fn bad_patterns_and_bounds() {
         assert!(matches!(
             StagePattern::new([false; 4], 1),
-            Err(Error::InvalidParameter { name: "gust.pattern.mask", .. })
+            Err(Error::InvalidParameter {
+                name: "gust.pattern.mask",
+                ..
+            })
         ));
         assert!(matches!(
             StagePattern::new([true; 4], 0),
-            Err(Error::InvalidParameter { name: "gust.pattern.period", .. })
+            Err(Error::InvalidParameter {
+                name: "gust.pattern.period",
+                ..
+            })
         ));
         assert!(matches!(
             UniformGust::new(-0.1, 0.2, StagePattern::default()),
-            Err(Error::InvalidParameter { name: "gust.vertical_max", .. })
+            Err(Error::InvalidParameter {
+                name: "gust.vertical_max",
+                ..
+            })
         ));
         assert!(UniformGust::new(0.1, f64::NAN, StagePattern::default()).is_err());
     }

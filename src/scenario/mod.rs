@@ -1,0 +1,88 @@
+//! Scenarios: everything that defines a population of flights except the coefficient model.
+
+mod kordi;
+
+pub use kordi::{
+    interpolated_row, kordi_scenario, preset_gust_factors, rotate_y, start_state, wind_tunnel_targets, KordiRow,
+    WindTunnelTargets, KORDI_ROWS, PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
+};
+
+use crate::environment::{AeroOptions, Environment};
+use crate::error::{non_negative, positive, Error, Result};
+use crate::gust::{GustModel, GustSpec};
+use crate::plate::Plate;
+use crate::simulation::{DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
+use crate::state::RigidState;
+use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
+use glam::{DQuat, DVec3};
+
+/// A serialisable description of a family of flights.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Scenario {
+    /// Free-form label used in reports.
+    pub name: String,
+    /// The plate.
+    pub plate: Plate,
+    /// Start state of every flight.
+    pub initial_state: RigidState,
+    /// Distribution of V_H.
+    pub wind_speed: WindSpeedSpec,
+    /// r = U_x / V_H.
+    pub flight_wind_ratio: f64,
+    /// Gust model.
+    pub gust: GustSpec,
+    /// Air and gravity.
+    pub environment: Environment,
+    /// Model switches.
+    pub aero: AeroOptions,
+    /// RK4 step, s.
+    pub time_step: f64,
+    /// Ground height, m.
+    pub ground_height: f64,
+    /// Time limit per flight, s.
+    pub time_limit: f64,
+    /// Vertical recording planes x = X_k, m.
+    pub planes: Vec<f64>,
+    /// Suggested number of Monte Carlo flights.
+    pub flights: usize,
+}
+
+impl Default for Scenario {
+    /// Roof panel 10 m up at 40 m/s, no gusts, h = 0.05 s, planes at 20 and 30 m, 1000 flights.
+    fn default() -> Self {
+        Self {
+            name: "default".into(),
+            plate: Plate::roof_sheathing(),
+            initial_state: RigidState::at_rest(DVec3::new(0.0, 10.0, 0.0), DQuat::IDENTITY),
+            wind_speed: WindSpeedSpec::Fixed(40.0),
+            flight_wind_ratio: 1.0,
+            gust: GustSpec::None,
+            environment: Environment::default(),
+            aero: AeroOptions::default(),
+            time_step: DEFAULT_TIME_STEP,
+            ground_height: 0.0,
+            time_limit: DEFAULT_TIME_LIMIT,
+            planes: vec![20.0, 30.0],
+            flights: 1000,
+        }
+    }
+}
+
+impl Scenario {
+    /// Checks every part; the simulation builder checks the rest when a flight is built.
+    pub fn validate(&self) -> Result<()> {
+        self.wind_speed.validate()?;
+        self.gust.validate()?;
+        non_negative("scenario.flight_wind_ratio", self.flight_wind_ratio)?;
+        positive("scenario.time_step", self.time_step)?;
+        if self.flights == 0 {
+            return Err(Error::InvalidParameter {
+                name: "scenario.flights",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,143 @@
+//! The flight's initial wind speed V_H: fixed, Gumbel, or any distribution (PHYSICS.md §6).
+
+use crate::error::{finite, positive, Result};
+use crate::rng::{open_unit_f64, FlightRng};
+use rand::distr::Distribution;
+
+/// Gumbel (Type I extreme value) distribution F(x) = exp(−exp(−α(x − u))) (Eq. 19).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Gumbel {
+    /// Location u, m/s.
+    pub location: f64,
+    /// Scale factor α, 1/(m/s) (> 0).
+    pub alpha: f64,
+}
+
+/// 1.28255 = π/√6 as rounded in Eq. 20.
+pub const GUMBEL_ALPHA_FACTOR: f64 = 1.28255;
+/// 0.57722, Euler's constant as rounded in Eq. 20.
+pub const GUMBEL_EULER: f64 = 0.57722;
+
+impl Gumbel {
+    /// From location u and scale α (α > 0).
+    pub fn new(location: f64, alpha: f64) -> Result<Self> {
+        Ok(Self {
+            location: finite("gumbel.location", location)?,
+            alpha: positive("gumbel.alpha", alpha)?,
+        })
+    }
+    /// From mean μ and standard deviation σ by Eq. 20: α = 1.28255/σ, u = μ − 0.57722/α.
+    pub fn from_mean_std(mean: f64, std: f64) -> Result<Self> {
+        let mean = finite("gumbel.mean", mean)?;
+        let alpha = GUMBEL_ALPHA_FACTOR / positive("gumbel.std", std)?;
+        Self::new(mean - GUMBEL_EULER / alpha, alpha)
+    }
+    /// CDF F(x).
+    pub fn cdf(&self, x: f64) -> f64 {
+        (-(-self.alpha * (x - self.location)).exp()).exp()
+    }
+    /// Inverse CDF x = u − ln(−ln p)/α, p ∈ (0, 1).
+    pub fn quantile(&self, p: f64) -> f64 {
+        self.location - (-p.ln()).ln() / self.alpha
+    }
+    /// Mean u + γ/α (γ = Euler's constant, exact).
+    pub fn mean(&self) -> f64 {
+        self.location + 0.577_215_664_901_532_9 / self.alpha
+    }
+    /// Standard deviation π/(α√6).
+    pub fn std_dev(&self) -> f64 {
+        std::f64::consts::PI / (self.alpha * 6f64.sqrt())
+    }
+}
+
+impl Distribution<f64> for Gumbel {
+    /// Inverse transform with p from [`open_unit_f64`] (one `next_u64`).
+    fn sample<R: rand::Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+        self.quantile(open_unit_f64(rng))
+    }
+}
+
+/// A sampler of V_H for the Monte Carlo engine; draws from the flight's RNG before any gust.
+pub trait WindSpeedSampler: Send + Sync {
+    /// Draws V_H (m/s). A non-positive or non-finite value becomes a counted failure.
+    fn sample_speed(&self, rng: &mut FlightRng) -> f64;
+    /// Checks the sampler's parameters.
+    fn validate(&self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Serialisable choice of V_H distribution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum WindSpeedSpec {
+    /// The same V_H for every flight (draws nothing).
+    Fixed(f64),
+    /// Gumbel-distributed V_H (one uniform per flight).
+    Gumbel(Gumbel),
+}
+
+impl WindSpeedSampler for WindSpeedSpec {
+    #[inline]
+    fn sample_speed(&self, rng: &mut FlightRng) -> f64 {
+        match self {
+            WindSpeedSpec::Fixed(v) => *v,
+            WindSpeedSpec::Gumbel(g) => g.sample(rng),
+        }
+    }
+    fn validate(&self) -> Result<()> {
+        match self {
+            WindSpeedSpec::Fixed(v) => positive("wind_speed.fixed", *v).map(|_| ()),
+            WindSpeedSpec::Gumbel(g) => {
+                Gumbel::new(g.location, g.alpha)?;
+                Ok(())
+            }
+        }
+    }
+}
+
+/// Adapts any `rand` distribution of f64 to a [`WindSpeedSampler`].
+#[derive(Debug, Clone, Copy)]
+pub struct FromDistribution<D>(pub D);
+
+impl<D: Distribution<f64> + Send + Sync> WindSpeedSampler for FromDistribution<D> {
+    #[inline]
+    fn sample_speed(&self, rng: &mut FlightRng) -> f64 {
+        self.0.sample(rng)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn eq_20_by_hand_matches_table_1() {
+        // 0°: μ = 56, σ = 2.2 → α = 0.58298, u = 55.0099 (Table 1: 55.01, 0.58)
+        let g = Gumbel::from_mean_std(56.0, 2.2).unwrap();
+        assert_relative_eq!(g.alpha, 1.28255 / 2.2, max_relative = 1e-15);
+        assert_relative_eq!(g.location, 56.0 - 0.57722 * 2.2 / 1.28255, max_relative = 1e-15);
+        assert!((g.location - 55.01).abs() < 0.005 && (g.alpha - 0.58).abs() < 0.005);
+        // quantile inverts the CDF
+        for p in [0.01, 0.3, 0.5, 0.9, 0.999] {
+            assert_relative_eq!(g.cdf(g.quantile(p)), p, max_relative = 1e-12);
+        }
+        // median by hand: u − ln(ln 2)/α
+        assert_relative_eq!(
+            g.quantile(0.5),
+            g.location - (2f64.ln()).ln() / g.alpha,
+            max_relative = 1e-15
+        );
+    }
+
+    #[test]
+    fn bad_parameters() {
+        assert!(Gumbel::from_mean_std(56.0, 0.0).is_err());
+        assert!(Gumbel::from_mean_std(f64::NAN, 1.0).is_err());
+        assert!(WindSpeedSpec::Fixed(-3.0).validate().is_err());
+        assert!(WindSpeedSpec::Fixed(f64::NAN).validate().is_err());
+    }
+}

@@ -1,0 +1,105 @@
+//! Whole flights against closed forms: free fall, face-on drag, torque-free rotation.
+
+use approx::assert_relative_eq;
+use glam::{DQuat, DVec3};
+use windborne::prelude::*;
+
+#[test]
+fn free_fall_matches_closed_form_with_impact_inside_the_step() {
+    let (y0, v0) = (10.0, DVec3::new(3.0, 2.0, -1.0));
+    let g = 9.81;
+    let t_star = (v0.y + (v0.y * v0.y + 2.0 * g * y0).sqrt()) / g;
+    for h in [0.05, 0.3, 0.7] {
+        let start = RigidState {
+            velocity: v0,
+            ..RigidState::at_rest(DVec3::new(1.0, y0, 2.0), DQuat::from_rotation_x(0.4))
+        };
+        let mut sim = Simulation::builder()
+            .initial_state(start)
+            .environment(Environment::vacuum())
+            .wind_speed(30.0)
+            .time_step(h)
+            .build()
+            .unwrap();
+        let imp = sim.run_to_impact().unwrap();
+        assert!(
+            (imp.time() - t_star).abs() < 1e-12,
+            "h = {h}: {} vs {t_star}",
+            imp.time()
+        );
+        assert!((imp.position().x - (1.0 + v0.x * t_star)).abs() < 1e-11);
+        assert!((imp.position().z - (2.0 + v0.z * t_star)).abs() < 1e-11);
+        assert!((imp.velocity().y - (v0.y - g * t_star)).abs() < 1e-10);
+        // a step boundary is not where it landed
+        assert!((imp.time() / h).fract() > 1e-6);
+        assert_relative_eq!(
+            imp.kinetic_energy.translational,
+            0.5 * Plate::roof_sheathing().mass() * imp.velocity().length_squared(),
+            max_relative = 1e-14
+        );
+    }
+}
+
+#[test]
+fn face_on_drag_only_flight_matches_closed_form() {
+    // Plate normal along x, wind U along x, g = 0: the plate stays face-on, no moments.
+    // w = U − v obeys ẇ = −k w², k = ρ C_N90 A / (2m): w = U/(1 + kUt), x = Ut − ln(1 + kUt)/k.
+    let plate = Plate::roof_sheathing();
+    let (rho, u) = (1.225, 40.0);
+    let k = rho * 1.17 * plate.area() / (2.0 * plate.mass());
+    let mut sim = Simulation::builder()
+        .initial_state(RigidState::at_rest(DVec3::new(0.0, 10.0, 0.0), DQuat::IDENTITY))
+        .environment(Environment {
+            air_density: rho,
+            gravity: 0.0,
+        })
+        .wind_speed(u)
+        .time_step(0.0025)
+        .build()
+        .unwrap();
+    for _ in 0..1200 {
+        sim.step().unwrap();
+    }
+    let t = sim.time();
+    let x = u * t - (1.0 + k * u * t).ln() / k;
+    let v = u - u / (1.0 + k * u * t);
+    assert_relative_eq!(sim.state().position.x, x, max_relative = 1e-10);
+    assert_relative_eq!(sim.state().velocity.x, v, max_relative = 1e-10);
+    assert_eq!(sim.state().angular_velocity, DVec3::ZERO);
+    assert!(sim.state().position.y == 10.0 && sim.state().velocity.y == 0.0);
+}
+
+#[test]
+fn torque_free_tumbling_conserves_angular_momentum_and_energy() {
+    // Spin close to the intermediate axis Y_p: the plate flips (Dzhanibekov), a hard case.
+    let plate = Plate::roof_sheathing();
+    let inertia = plate.inertia();
+    let start = RigidState {
+        angular_velocity: DVec3::new(0.05, 4.0, 0.1),
+        ..RigidState::at_rest(
+            DVec3::new(0.0, 10.0, 0.0),
+            DQuat::from_euler(glam::EulerRot::YZX, 0.3, 0.2, 0.1),
+        )
+    };
+    let momentum = |s: &RigidState| s.orientation.normalize() * (inertia * s.angular_velocity);
+    let energy = |s: &RigidState| 0.5 * s.angular_velocity.dot(inertia * s.angular_velocity);
+    let (l0, e0) = (momentum(&start), energy(&start));
+    let mut sim = Simulation::builder()
+        .initial_state(start)
+        .environment(Environment {
+            air_density: 0.0,
+            gravity: 0.0,
+        })
+        .time_step(0.002)
+        .build()
+        .unwrap();
+    let mut flipped = false;
+    for _ in 0..5000 {
+        sim.step().unwrap();
+        let s = sim.state();
+        assert!((momentum(s) - l0).length() / l0.length() < 1e-8);
+        assert!((energy(s) - e0).abs() / e0 < 1e-8);
+        flipped |= s.angular_velocity.y < 0.0;
+    }
+    assert!(flipped, "the intermediate-axis spin should flip within 10 s");
+}

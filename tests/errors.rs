@@ -1,0 +1,226 @@
+//! Bad input gets a typed error naming the parameter and value, never a panic.
+
+use glam::{DQuat, DVec3};
+use windborne::aero::{AeroCoefficients, CoefficientModel};
+use windborne::prelude::*;
+
+fn start() -> RigidState {
+    RigidState::at_rest(DVec3::new(0.0, 5.0, 0.0), DQuat::IDENTITY)
+}
+
+fn param_name(r: Result<Simulation>) -> &'static str {
+    match r {
+        Err(Error::InvalidParameter { name, .. }) => name,
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+}
+
+#[test]
+fn builder_rejects_bad_numbers() {
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(start()).time_step(0.0).build()),
+        "time_step"
+    );
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(start()).time_step(-0.01).build()),
+        "time_step"
+    );
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(start()).time_step(f64::NAN).build()),
+        "time_step"
+    );
+    assert_eq!(
+        param_name(
+            Simulation::builder()
+                .initial_state(start())
+                .wind_speed(f64::NAN)
+                .build()
+        ),
+        "wind.reference_speed"
+    );
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(start()).wind_speed(-3.0).build()),
+        "wind.reference_speed"
+    );
+    assert_eq!(
+        param_name(
+            Simulation::builder()
+                .initial_state(start())
+                .flight_wind_ratio(f64::INFINITY)
+                .build()
+        ),
+        "wind.flight_wind_ratio"
+    );
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(start()).time_limit(0.0).build()),
+        "time_limit"
+    );
+    assert_eq!(
+        param_name(
+            Simulation::builder()
+                .initial_state(start())
+                .ground_height(f64::NAN)
+                .build()
+        ),
+        "ground_height"
+    );
+    assert_eq!(
+        param_name(
+            Simulation::builder()
+                .initial_state(start())
+                .record_planes(&[20.0, f64::NAN])
+                .build()
+        ),
+        "record_planes"
+    );
+    assert_eq!(
+        param_name(
+            Simulation::builder()
+                .initial_state(start())
+                .environment(Environment {
+                    air_density: -1.0,
+                    gravity: 9.81
+                })
+                .build()
+        ),
+        "environment.air_density"
+    );
+    let nan_pos = RigidState {
+        position: DVec3::new(f64::NAN, 5.0, 0.0),
+        ..start()
+    };
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(nan_pos).build()),
+        "initial_state.position"
+    );
+    let zero_q = RigidState {
+        orientation: DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        ..start()
+    };
+    assert_eq!(
+        param_name(Simulation::builder().initial_state(zero_q).build()),
+        "initial_state.orientation"
+    );
+    match Simulation::builder().initial_state(start()).time_step(-1.0).build() {
+        Err(e) => assert!(e.to_string().contains("time_step") && e.to_string().contains("-1")),
+        Ok(_) => unreachable!(),
+    }
+}
+
+#[test]
+fn start_at_or_below_ground_and_missing_state() {
+    let at = RigidState {
+        position: DVec3::new(0.0, 0.0, 0.0),
+        ..start()
+    };
+    assert!(matches!(
+        Simulation::builder().initial_state(at).build(),
+        Err(Error::StartBelowGround { y: 0.0, ground: 0.0 })
+    ));
+    assert!(matches!(
+        Simulation::builder().initial_state(start()).ground_height(6.0).build(),
+        Err(Error::StartBelowGround { .. })
+    ));
+    assert!(matches!(
+        Simulation::builder().build(),
+        Err(Error::Missing { name: "initial_state" })
+    ));
+}
+
+#[test]
+fn plate_sizes_and_mass() {
+    assert!(matches!(
+        Plate::new(0.01, 1.0, 2.0, -1.0),
+        Err(Error::InvalidParameter { name: "plate.mass", .. })
+    ));
+    assert!(matches!(
+        Plate::new(0.0, 1.0, 2.0, 1.0),
+        Err(Error::InvalidParameter { name: "plate.l_x", .. })
+    ));
+    assert!(matches!(
+        Plate::from_density(0.01, 1.0, 2.0, -600.0),
+        Err(Error::InvalidParameter {
+            name: "plate.density",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn time_limit_is_an_error_not_a_panic() {
+    // Face-on plate in still air and no gravity never lands.
+    let mut sim = Simulation::builder()
+        .initial_state(start())
+        .environment(Environment {
+            air_density: 1.225,
+            gravity: 0.0,
+        })
+        .time_limit(0.5)
+        .build()
+        .unwrap();
+    assert_eq!(sim.run_to_impact(), Err(Error::TimeLimit { t_max: 0.5 }));
+}
+
+struct Poison;
+impl CoefficientModel for Poison {
+    fn coefficients(&self, epsilon: f64, _g: f64, _ar: f64) -> AeroCoefficients {
+        AeroCoefficients {
+            normal: if epsilon > 1.0 { f64::NAN } else { 1.0 },
+            centre_of_pressure: 0.0,
+        }
+    }
+}
+
+#[test]
+fn non_finite_state_is_an_error_with_the_time() {
+    let mut sim = Simulation::builder()
+        .initial_state(start())
+        .wind_speed(30.0)
+        .coefficients(Poison)
+        .build()
+        .unwrap();
+    assert_eq!(sim.run_to_impact(), Err(Error::NonFinite { time: 0.0 }));
+}
+
+#[test]
+fn stepping_after_impact_is_an_error() {
+    let mut sim = Simulation::builder()
+        .initial_state(start())
+        .environment(Environment::vacuum())
+        .build()
+        .unwrap();
+    let imp = sim.run_to_impact().unwrap();
+    assert_eq!(sim.step(), Err(Error::FlightOver { time: imp.time() }));
+}
+
+#[test]
+fn bad_gusts() {
+    assert!(matches!(
+        StagePattern::new([false; 4], 1),
+        Err(Error::InvalidParameter {
+            name: "gust.pattern.mask",
+            ..
+        })
+    ));
+    assert!(matches!(
+        StagePattern::new([true; 4], 0),
+        Err(Error::InvalidParameter {
+            name: "gust.pattern.period",
+            ..
+        })
+    ));
+    assert!(matches!(
+        UniformGust::new(-0.2, 0.1, StagePattern::default()),
+        Err(Error::InvalidParameter {
+            name: "gust.vertical_max",
+            ..
+        })
+    ));
+    assert!(matches!(
+        OuGust::vertical_lateral(0.1, 0.1, 0.0),
+        Err(Error::InvalidParameter {
+            name: "gust.time_scale",
+            ..
+        })
+    ));
+}
