@@ -1,0 +1,492 @@
+//! The Monte Carlo engine: many flights of one scenario, parallel and bit-reproducible.
+//!
+//! ## Reproducibility
+//! Flight `i` draws only from [`flight_rng`]`(seed, i)`: first V_H (one `next_u64` for
+//! Gumbel), then the gust model's draws in stage order. Its outcome therefore depends on
+//! (scenario, seed, i) alone, never on the thread count or schedule. Summaries are reduced in
+//! fixed-size chunks of the index range ([`DEFAULT_CHUNK_SIZE`] flights unless set), each chunk
+//! folded in index order and the chunks combined in index order, so summaries are bit-identical
+//! for any thread count too.
+
+mod outcome;
+mod summary;
+
+pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
+pub use summary::{ChunkSummary, QuantityMoments, Summary, SummaryStats, Tally};
+
+use crate::aero::{AnalyticPlate, CoefficientModel};
+use crate::error::{Error, Result};
+use crate::gust::GustSpec;
+use crate::impact::{Contact, KineticEnergy};
+use crate::rng::flight_rng;
+use crate::scenario::Scenario;
+use crate::simulation::Simulation;
+use crate::wind::MeanWind;
+use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
+use std::ops::Range;
+use std::sync::Arc;
+
+/// Default reduction chunk, flights.
+pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
+
+/// Flights computed between two progress calls (and buffered for the ordered fold).
+const BATCH: u64 = 8192;
+
+/// Progress callback: (flights done, flights total) of the current call.
+pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
+
+/// A configured Monte Carlo run. Build with [`MonteCarlo::builder`].
+pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
+    scenario: Scenario,
+    flights: u64,
+    seed: u64,
+    coefficients: C,
+    wind_speed: W,
+    chunk_size: u64,
+    threads: Option<usize>,
+    progress: Option<ProgressFn>,
+}
+
+impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MonteCarlo")
+            .field("scenario", &self.scenario.name)
+            .field("flights", &self.flights)
+            .field("seed", &self.seed)
+            .field("chunk_size", &self.chunk_size)
+            .field("threads", &self.threads)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Builder for [`MonteCarlo`].
+pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
+    inner: MonteCarlo<C, W>,
+}
+
+impl MonteCarlo {
+    /// A run of `scenario` with its suggested flight count, seed 0, analytic coefficients and
+    /// the scenario's wind-speed distribution.
+    pub fn builder(scenario: Scenario) -> MonteCarloBuilder {
+        MonteCarloBuilder {
+            inner: MonteCarlo {
+                flights: scenario.flights as u64,
+                wind_speed: scenario.wind_speed,
+                scenario,
+                seed: 0,
+                coefficients: AnalyticPlate::default(),
+                chunk_size: DEFAULT_CHUNK_SIZE,
+                threads: None,
+                progress: None,
+            },
+        }
+    }
+}
+
+impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
+    /// Number of flights (≥ 1).
+    pub fn flights(mut self, n: u64) -> Self {
+        self.inner.flights = n;
+        self
+    }
+    /// Master seed.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.inner.seed = seed;
+        self
+    }
+    /// RK4 step, s.
+    pub fn time_step(mut self, h: f64) -> Self {
+        self.inner.scenario.time_step = h;
+        self
+    }
+    /// Gust model.
+    pub fn gust(mut self, gust: GustSpec) -> Self {
+        self.inner.scenario.gust = gust;
+        self
+    }
+    /// Recording planes x = X_k, m.
+    pub fn planes(mut self, planes: &[f64]) -> Self {
+        self.inner.scenario.planes = planes.to_vec();
+        self
+    }
+    /// Flight-wind ratio r.
+    pub fn flight_wind_ratio(mut self, r: f64) -> Self {
+        self.inner.scenario.flight_wind_ratio = r;
+        self
+    }
+    /// Reduction chunk size (≥ 1). Part of the reproducibility contract for summaries.
+    pub fn chunk_size(mut self, n: u64) -> Self {
+        self.inner.chunk_size = n;
+        self
+    }
+    /// Runs on a dedicated rayon pool of `n` threads (default: the global pool). Results do
+    /// not depend on it. Ignored without the `parallel` feature.
+    pub fn threads(mut self, n: usize) -> Self {
+        self.inner.threads = Some(n);
+        self
+    }
+    /// Progress callback, called from the calling thread after each batch of flights.
+    pub fn progress(mut self, f: impl Fn(u64, u64) + Send + Sync + 'static) -> Self {
+        self.inner.progress = Some(Arc::new(f));
+        self
+    }
+    /// Coefficient model shared by all flights.
+    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W> {
+        let m = self.inner;
+        MonteCarloBuilder {
+            inner: MonteCarlo {
+                scenario: m.scenario,
+                flights: m.flights,
+                seed: m.seed,
+                coefficients,
+                wind_speed: m.wind_speed,
+                chunk_size: m.chunk_size,
+                threads: m.threads,
+                progress: m.progress,
+            },
+        }
+    }
+    /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
+    pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2> {
+        let m = self.inner;
+        MonteCarloBuilder {
+            inner: MonteCarlo {
+                scenario: m.scenario,
+                flights: m.flights,
+                seed: m.seed,
+                coefficients: m.coefficients,
+                wind_speed: sampler,
+                chunk_size: m.chunk_size,
+                threads: m.threads,
+                progress: m.progress,
+            },
+        }
+    }
+    /// V_H from any `rand` distribution of f64.
+    pub fn wind_speed_distribution<D>(self, d: D) -> MonteCarloBuilder<C, FromDistribution<D>>
+    where
+        D: rand::distr::Distribution<f64> + Send + Sync,
+    {
+        self.wind_speed_sampler(FromDistribution(d))
+    }
+
+    /// Validates everything and returns the engine.
+    pub fn build(self) -> Result<MonteCarlo<C, W>> {
+        let m = self.inner;
+        if m.flights == 0 {
+            return Err(Error::InvalidParameter {
+                name: "flights",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        if m.chunk_size == 0 {
+            return Err(Error::InvalidParameter {
+                name: "chunk_size",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        if m.threads == Some(0) {
+            return Err(Error::InvalidParameter {
+                name: "threads",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        m.scenario.validate()?;
+        m.wind_speed.validate()?;
+        m.simulation()?;
+        Ok(m)
+    }
+}
+
+/// Full results of a run: every outcome in index order, the failures, and the summary.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct MonteCarloRun {
+    /// Landed flights, in index order.
+    pub outcomes: Vec<FlightOutcome>,
+    /// Failed flights, in index order.
+    pub failures: Vec<FlightFailure>,
+    /// The summary (identical to what [`MonteCarlo::run_summary`] gives).
+    pub summary: Summary,
+}
+
+impl MonteCarloRun {
+    /// Sorted values of one quantity over the landed flights, for quantiles and fits.
+    pub fn sorted(&self, f: impl Fn(&FlightOutcome) -> f64) -> Vec<f64> {
+        let mut v: Vec<f64> = self.outcomes.iter().map(f).collect();
+        v.sort_by(f64::total_cmp);
+        v
+    }
+    /// Quantile (type 7) of one quantity over the landed flights; NaN when none landed.
+    pub fn quantile(&self, p: f64, f: impl Fn(&FlightOutcome) -> f64) -> f64 {
+        let v = self.sorted(f);
+        if v.is_empty() {
+            f64::NAN
+        } else {
+            crate::stats::quantile_sorted(&v, p)
+        }
+    }
+}
+
+/// Compact per-flight record used for summaries (no allocation).
+#[derive(Debug, Clone, Copy)]
+enum Record {
+    Landed { wind_speed: f64, contact: Contact },
+    Failed(FailureKind),
+}
+
+impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
+    /// The scenario (with any builder overrides applied).
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+    /// Number of flights.
+    pub fn flights(&self) -> u64 {
+        self.flights
+    }
+    /// Master seed.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    fn simulation(&self) -> Result<Simulation<GustSpec, &C>> {
+        let s = &self.scenario;
+        Simulation::builder()
+            .plate(s.plate)
+            .initial_state(s.initial_state)
+            .flight_wind_ratio(s.flight_wind_ratio)
+            .gust(s.gust.clone())
+            .coefficients(&self.coefficients)
+            .environment(s.environment)
+            .aero_options(s.aero)
+            .time_step(s.time_step)
+            .ground_height(s.ground_height)
+            .time_limit(s.time_limit)
+            .record_planes(&s.planes)
+            .build()
+    }
+
+    /// Flies flight `index` on `sim` and leaves the result in it.
+    #[inline]
+    fn fly(&self, sim: &mut Simulation<GustSpec, &C>, index: u64) -> std::result::Result<(f64, Contact), FailureKind> {
+        let mut rng = flight_rng(self.seed, index);
+        let v_h = self.wind_speed.sample_speed(&mut rng);
+        if !(v_h.is_finite() && v_h > 0.0) {
+            return Err(FailureKind::InvalidWindSpeed);
+        }
+        let wind = MeanWind {
+            reference_speed: v_h,
+            flight_wind_ratio: self.scenario.flight_wind_ratio,
+        };
+        sim.restart(self.scenario.initial_state, wind, rng)
+            .map_err(|_| FailureKind::InvalidWindSpeed)?;
+        match sim.run_to_contact() {
+            Ok(c) => Ok((v_h, c)),
+            Err(Error::TimeLimit { .. }) => Err(FailureKind::TimeLimit),
+            Err(_) => Err(FailureKind::NonFinite),
+        }
+    }
+
+    fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, v_h: f64, c: Contact) -> FlightOutcome {
+        let plate = sim.model().plate();
+        let speed = c.velocity.length();
+        FlightOutcome {
+            index,
+            wind_speed: v_h,
+            flight_time: c.time,
+            landing: c.position,
+            impact_velocity: c.velocity,
+            angular_velocity: c.angular_velocity,
+            v_mag: speed / v_h,
+            v_x: c.velocity.x / v_h,
+            momentum: plate.mass() * speed,
+            kinetic_energy: KineticEnergy::of(plate, c.velocity, c.angular_velocity),
+            crossings: sim.crossings().iter().flatten().copied().collect(),
+        }
+    }
+
+    /// Runs `fill(sim, index) -> T` for every index of `range` into `out` (in index order), in
+    /// parallel where enabled.
+    fn fill<T: Send>(
+        &self,
+        range: Range<u64>,
+        out: &mut Vec<T>,
+        fill: impl Fn(&mut Simulation<GustSpec, &C>, u64) -> T + Sync,
+    ) -> Result<()> {
+        let proto = self.simulation()?;
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            let start = range.start;
+            (0..(range.end - range.start) as usize)
+                .into_par_iter()
+                .map_init(|| proto.clone(), |sim, k| fill(sim, start + k as u64))
+                .collect_into_vec(out);
+        }
+        #[cfg(not(feature = "parallel"))]
+        {
+            let mut sim = proto;
+            out.clear();
+            out.extend(range.map(|i| fill(&mut sim, i)));
+        }
+        Ok(())
+    }
+
+    fn in_pool<T: Send>(&self, f: impl FnOnce() -> T + Send) -> Result<T> {
+        #[cfg(feature = "parallel")]
+        if let Some(n) = self.threads {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|_| Error::InvalidParameter {
+                    name: "threads",
+                    value: n as f64,
+                    reason: "could not start a thread pool of this size",
+                })?;
+            return Ok(pool.install(f));
+        }
+        Ok(f())
+    }
+
+    /// Batches of `range` between progress calls, aligned to chunk boundaries.
+    fn batches(&self, range: Range<u64>) -> impl Iterator<Item = Range<u64>> {
+        let step = BATCH.div_ceil(self.chunk_size).max(1) * self.chunk_size;
+        let end = range.end;
+        let mut a = range.start;
+        std::iter::from_fn(move || {
+            if a >= end {
+                return None;
+            }
+            let b = ((a / step + 1) * step).min(end);
+            let r = a..b;
+            a = b;
+            Some(r)
+        })
+    }
+
+    fn report(&self, done: u64, total: u64) {
+        if let Some(p) = &self.progress {
+            p(done, total);
+        }
+    }
+
+    fn check_range(&self, range: &Range<u64>) -> Result<()> {
+        if range.start >= range.end {
+            return Err(Error::InvalidParameter {
+                name: "range.end",
+                value: range.end as f64,
+                reason: "the range of flight indices must be non-empty",
+            });
+        }
+        Ok(())
+    }
+
+    /// Folds records `first..` (given in index order) into chunk summaries.
+    fn fold_into<T>(&self, summary: &mut Summary, first: u64, items: &[T], push: impl Fn(&mut ChunkSummary, &T)) {
+        let mut current: Option<ChunkSummary> = None;
+        for (k, item) in items.iter().enumerate() {
+            let i = first + k as u64;
+            if current.is_some() && i % self.chunk_size == 0 {
+                summary.push_chunk(current.take().expect("some"));
+            }
+            let c = current.get_or_insert_with(|| ChunkSummary::new(i));
+            push(c, item);
+        }
+        if let Some(c) = current {
+            summary.push_chunk(c);
+        }
+    }
+
+    /// Summary of all flights without storing them (memory independent of the flight count
+    /// but for one chunk summary per chunk).
+    pub fn run_summary(&self) -> Result<Summary> {
+        self.run_range(0..self.flights)
+    }
+
+    /// Summary of the shard `range` of flight indices (any range; indices beyond
+    /// `flights()` are valid flights of the same population). Shards merge with
+    /// [`Summary::merge`].
+    pub fn run_range(&self, range: Range<u64>) -> Result<Summary> {
+        self.check_range(&range)?;
+        self.in_pool(|| {
+            let total = range.end - range.start;
+            let mut summary = Summary::new(self.chunk_size);
+            let mut buf: Vec<Record> = Vec::with_capacity(BATCH as usize + self.chunk_size as usize);
+            let mut done = 0;
+            for batch in self.batches(range.clone()) {
+                let first = batch.start;
+                done += batch.end - batch.start;
+                self.fill(batch, &mut buf, |sim, i| match self.fly(sim, i) {
+                    Ok((wind_speed, contact)) => Record::Landed { wind_speed, contact },
+                    Err(k) => Record::Failed(k),
+                })?;
+                self.fold_into(&mut summary, first, &buf, |c, r| match *r {
+                    Record::Landed { wind_speed, contact } => {
+                        let (p, v) = (contact.position, contact.velocity);
+                        c.push_landed(wind_speed, contact.time, p.x, p.z, v.length(), v.x)
+                    }
+                    Record::Failed(k) => c.push_failed(k),
+                });
+                self.report(done, total);
+            }
+            Ok(summary)
+        })?
+    }
+
+    /// Every flight with its full outcome, in index order, plus the summary.
+    pub fn run(&self) -> Result<MonteCarloRun> {
+        self.run_outcomes(0..self.flights)
+    }
+
+    /// Full outcomes of the shard `range`.
+    pub fn run_outcomes(&self, range: Range<u64>) -> Result<MonteCarloRun> {
+        self.check_range(&range)?;
+        self.in_pool(|| {
+            let total = range.end - range.start;
+            let mut run = MonteCarloRun {
+                outcomes: Vec::new(),
+                failures: Vec::new(),
+                summary: Summary::new(self.chunk_size),
+            };
+            let mut buf = Vec::new();
+            let mut done = 0;
+            for batch in self.batches(range.clone()) {
+                let first = batch.start;
+                done += batch.end - batch.start;
+                self.fill(batch, &mut buf, |sim, i| {
+                    let mut rng = flight_rng(self.seed, i);
+                    let v_h = self.wind_speed.sample_speed(&mut rng);
+                    self.fly(sim, i)
+                        .map(|(v, c)| self.outcome(sim, i, v, c))
+                        .map_err(|kind| FlightFailure {
+                            index: i,
+                            kind,
+                            wind_speed: v_h,
+                        })
+                })?;
+                self.fold_into(&mut run.summary, first, &buf, |c, r| match r {
+                    Ok(o) => c.push_landed(
+                        o.wind_speed,
+                        o.flight_time,
+                        o.landing.x,
+                        o.landing.z,
+                        o.impact_velocity.length(),
+                        o.impact_velocity.x,
+                    ),
+                    Err(f) => c.push_failed(f.kind),
+                });
+                for r in buf.drain(..) {
+                    match r {
+                        Ok(o) => run.outcomes.push(o),
+                        Err(f) => run.failures.push(f),
+                    }
+                }
+                self.report(done, total);
+            }
+            Ok(run)
+        })?
+    }
+}

@@ -1,0 +1,57 @@
+//! Per-flight results of a Monte Carlo run.
+
+use crate::impact::{KineticEnergy, PlaneCrossing};
+use glam::DVec3;
+
+/// Why a Monte Carlo flight produced no landing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum FailureKind {
+    /// No impact before the time limit.
+    TimeLimit,
+    /// The state turned NaN or infinite.
+    NonFinite,
+    /// The sampled V_H was not finite and > 0.
+    InvalidWindSpeed,
+}
+
+/// A failed flight, kept with its reason (never dropped silently).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FlightFailure {
+    /// Flight index in the run.
+    pub index: u64,
+    /// The reason.
+    pub kind: FailureKind,
+    /// The sampled V_H, m/s.
+    pub wind_speed: f64,
+}
+
+/// Everything recorded about one landed flight.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FlightOutcome {
+    /// Flight index in the run (its RNG is `flight_rng(seed, index)`).
+    pub index: u64,
+    /// Sampled V_H, m/s.
+    pub wind_speed: f64,
+    /// Flight time, s.
+    pub flight_time: f64,
+    /// Landing point (centroid on the ground), m.
+    pub landing: DVec3,
+    /// Impact velocity, m/s.
+    pub impact_velocity: DVec3,
+    /// Body angular velocity at impact, rad/s.
+    pub angular_velocity: DVec3,
+    /// V̄_mag = |v|/V_H (Eq. 31).
+    pub v_mag: f64,
+    /// V̄_x = v_x/V_H (Eq. 30).
+    pub v_x: f64,
+    /// Momentum magnitude m|v|, kg m/s.
+    pub momentum: f64,
+    /// Kinetic energy at impact, J.
+    pub kinetic_energy: KineticEnergy,
+    /// First crossings of the recording planes, in plane order.
+    pub crossings: Vec<PlaneCrossing>,
+}

@@ -1,0 +1,246 @@
+//! Streaming, mergeable, bit-reproducible summaries of a Monte Carlo run.
+
+use super::outcome::FailureKind;
+use crate::error::{Error, Result};
+use crate::stats::{Descriptive, Moments};
+use std::ops::Range;
+
+/// Counts of flights by result.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Tally {
+    /// Flights attempted.
+    pub flights: u64,
+    /// Flights that landed.
+    pub landed: u64,
+    /// Failures: no impact before the time limit.
+    pub time_limit: u64,
+    /// Failures: non-finite state.
+    pub non_finite: u64,
+    /// Failures: sampled V_H not finite and > 0.
+    pub invalid_wind_speed: u64,
+}
+
+impl Tally {
+    fn add(&mut self, o: &Tally) {
+        self.flights += o.flights;
+        self.landed += o.landed;
+        self.time_limit += o.time_limit;
+        self.non_finite += o.non_finite;
+        self.invalid_wind_speed += o.invalid_wind_speed;
+    }
+    /// All failures.
+    pub fn failed(&self) -> u64 {
+        self.time_limit + self.non_finite + self.invalid_wind_speed
+    }
+}
+
+/// Streaming moments of the summarised quantities over a set of flights.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct QuantityMoments {
+    /// Landing x, m.
+    pub landing_x: Moments,
+    /// Landing z, m.
+    pub landing_z: Moments,
+    /// Flight time, s.
+    pub flight_time: Moments,
+    /// V̄_mag = |v|/V_H.
+    pub v_mag: Moments,
+    /// V̄_x = v_x/V_H.
+    pub v_x: Moments,
+    /// Sampled V_H of landed flights, m/s.
+    pub wind_speed: Moments,
+}
+
+impl QuantityMoments {
+    fn merge(&self, o: &QuantityMoments) -> QuantityMoments {
+        QuantityMoments {
+            landing_x: self.landing_x.merge(&o.landing_x),
+            landing_z: self.landing_z.merge(&o.landing_z),
+            flight_time: self.flight_time.merge(&o.flight_time),
+            v_mag: self.v_mag.merge(&o.v_mag),
+            v_x: self.v_x.merge(&o.v_x),
+            wind_speed: self.wind_speed.merge(&o.wind_speed),
+        }
+    }
+}
+
+/// Summary of the flights of one reduction chunk (a piece of `[k·C, (k+1)·C)`).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ChunkSummary {
+    /// First flight index covered.
+    pub start: u64,
+    /// One past the last flight index covered.
+    pub end: u64,
+    /// Counts.
+    pub tally: Tally,
+    /// Moments of the landed flights, pushed in index order.
+    pub moments: QuantityMoments,
+}
+
+impl ChunkSummary {
+    pub(crate) fn new(start: u64) -> Self {
+        Self {
+            start,
+            end: start,
+            tally: Tally::default(),
+            moments: QuantityMoments::default(),
+        }
+    }
+
+    /// Adds the next flight (index `end`) that landed.
+    #[inline]
+    pub(crate) fn push_landed(&mut self, wind_speed: f64, time: f64, x: f64, z: f64, speed: f64, v_x: f64) {
+        self.end += 1;
+        self.tally.flights += 1;
+        self.tally.landed += 1;
+        let m = &mut self.moments;
+        m.landing_x.push(x);
+        m.landing_z.push(z);
+        m.flight_time.push(time);
+        m.v_mag.push(speed / wind_speed);
+        m.v_x.push(v_x / wind_speed);
+        m.wind_speed.push(wind_speed);
+    }
+
+    /// Adds the next flight (index `end`) that failed.
+    #[inline]
+    pub(crate) fn push_failed(&mut self, kind: FailureKind) {
+        self.end += 1;
+        self.tally.flights += 1;
+        match kind {
+            FailureKind::TimeLimit => self.tally.time_limit += 1,
+            FailureKind::NonFinite => self.tally.non_finite += 1,
+            FailureKind::InvalidWindSpeed => self.tally.invalid_wind_speed += 1,
+        }
+    }
+}
+
+/// Summary of a run or a shard: the chunk summaries in index order.
+///
+/// Statistics are obtained by folding the chunks left to right ([`Summary::totals`]), so a
+/// summary is bit-identical for any thread count. Shards merge with [`Summary::merge`]: when
+/// the shard boundary is a multiple of the chunk size the merged summary equals that of one
+/// run over the whole range exactly; otherwise the two pieces of the split chunk are combined
+/// by the (Pébay) merge formulas, which agree with the one-run values to rounding (relative
+/// differences of order 1e-15 for means and standard deviations).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Summary {
+    chunk_size: u64,
+    chunks: Vec<ChunkSummary>,
+}
+
+/// Finished statistics of a summary.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SummaryStats {
+    /// Counts.
+    pub tally: Tally,
+    /// Landing x, m.
+    pub landing_x: Descriptive,
+    /// Landing z, m.
+    pub landing_z: Descriptive,
+    /// Flight time, s.
+    pub flight_time: Descriptive,
+    /// V̄_mag.
+    pub v_mag: Descriptive,
+    /// V̄_x.
+    pub v_x: Descriptive,
+    /// Sampled V_H of landed flights, m/s.
+    pub wind_speed: Descriptive,
+}
+
+impl Summary {
+    pub(crate) fn new(chunk_size: u64) -> Self {
+        Self {
+            chunk_size,
+            chunks: Vec::new(),
+        }
+    }
+
+    pub(crate) fn push_chunk(&mut self, c: ChunkSummary) {
+        self.chunks.push(c);
+    }
+
+    /// Reduction chunk size C, flights.
+    pub fn chunk_size(&self) -> u64 {
+        self.chunk_size
+    }
+    /// The chunk summaries in index order.
+    pub fn chunks(&self) -> &[ChunkSummary] {
+        &self.chunks
+    }
+    /// Flight indices covered (empty range for an empty summary).
+    pub fn range(&self) -> Range<u64> {
+        match (self.chunks.first(), self.chunks.last()) {
+            (Some(a), Some(b)) => a.start..b.end,
+            _ => 0..0,
+        }
+    }
+
+    /// Appends the summary of the next shard. Errors unless `next` starts where `self` ends
+    /// and both use the same chunk size.
+    pub fn merge(mut self, next: Summary) -> Result<Summary> {
+        if next.chunk_size != self.chunk_size {
+            return Err(Error::InvalidParameter {
+                name: "summary.chunk_size",
+                value: next.chunk_size as f64,
+                reason: "shards must use the same chunk size",
+            });
+        }
+        if self.chunks.is_empty() {
+            return Ok(next);
+        }
+        if next.chunks.is_empty() {
+            return Ok(self);
+        }
+        if next.range().start != self.range().end {
+            return Err(Error::InvalidParameter {
+                name: "summary.range.start",
+                value: next.range().start as f64,
+                reason: "shards must be contiguous: the next shard must start where this one ends",
+            });
+        }
+        let mut rest = next.chunks.into_iter();
+        let last = self.chunks.last_mut().expect("non-empty");
+        let first = rest.next().expect("non-empty");
+        if last.end % self.chunk_size != 0 {
+            // The boundary splits a chunk: combine its two pieces.
+            last.end = first.end;
+            last.tally.add(&first.tally);
+            last.moments = last.moments.merge(&first.moments);
+        } else {
+            self.chunks.push(first);
+        }
+        self.chunks.extend(rest);
+        Ok(self)
+    }
+
+    /// Folds the chunks in index order into moments.
+    pub fn moments(&self) -> (Tally, QuantityMoments) {
+        let mut tally = Tally::default();
+        let mut m = QuantityMoments::default();
+        for c in &self.chunks {
+            tally.add(&c.tally);
+            m = m.merge(&c.moments);
+        }
+        (tally, m)
+    }
+
+    /// Finished statistics (mean, std, standard error, skewness, kurtosis, COV, min, max).
+    pub fn totals(&self) -> SummaryStats {
+        let (tally, m) = self.moments();
+        SummaryStats {
+            tally,
+            landing_x: m.landing_x.describe(),
+            landing_z: m.landing_z.describe(),
+            flight_time: m.flight_time.describe(),
+            v_mag: m.v_mag.describe(),
+            v_x: m.v_x.describe(),
+            wind_speed: m.wind_speed.describe(),
+        }
+    }
+}

@@ -1,0 +1,236 @@
+//! Monte Carlo engine: reproducibility, thread independence, sharding, failures, input errors.
+
+use windborne::gust::{GustSpec, StagePattern, UniformGust};
+use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
+use windborne::prelude::*;
+use windborne::scenario::kordi_scenario;
+use windborne::stats::describe;
+use windborne::wind_speed::WindSpeedSpec;
+
+fn engine(direction: f64, flights: u64, seed: u64, threads: usize) -> MonteCarlo {
+    MonteCarlo::builder(kordi_scenario(direction).unwrap())
+        .flights(flights)
+        .seed(seed)
+        .threads(threads)
+        .chunk_size(64)
+        .build()
+        .unwrap()
+}
+
+fn bits(run: &MonteCarloRun) -> Vec<u64> {
+    run.outcomes
+        .iter()
+        .flat_map(|o| {
+            [
+                o.wind_speed,
+                o.flight_time,
+                o.landing.x,
+                o.landing.y,
+                o.landing.z,
+                o.impact_velocity.x,
+                o.impact_velocity.y,
+                o.impact_velocity.z,
+                o.kinetic_energy.rotational,
+            ]
+            .map(f64::to_bits)
+        })
+        .collect()
+}
+
+#[test]
+fn same_seed_same_outcomes_different_seed_different() {
+    let a = engine(30.0, 300, 7, 2).run().unwrap();
+    let b = engine(30.0, 300, 7, 2).run().unwrap();
+    let c = engine(30.0, 300, 8, 2).run().unwrap();
+    assert_eq!(a, b);
+    assert_ne!(bits(&a), bits(&c));
+}
+
+#[test]
+fn thread_count_does_not_change_outcomes_or_summaries() {
+    let one = engine(15.0, 700, 42, 1);
+    let two = engine(15.0, 700, 42, 2);
+    let three = engine(15.0, 700, 42, 3);
+    let r1 = one.run().unwrap();
+    assert_eq!(bits(&r1), bits(&two.run().unwrap()));
+    assert_eq!(bits(&r1), bits(&three.run().unwrap()));
+    let s1 = one.run_summary().unwrap();
+    assert_eq!(s1, two.run_summary().unwrap());
+    assert_eq!(s1, three.run_summary().unwrap());
+    // the summary of the full run is the streaming summary
+    assert_eq!(r1.summary, s1);
+}
+
+#[test]
+fn chunk_aligned_shards_merge_to_the_whole_run_exactly() {
+    let mc = engine(0.0, 640, 3, 2);
+    let whole = mc.run_range(0..640).unwrap();
+    let merged = mc
+        .run_range(0..192)
+        .unwrap()
+        .merge(mc.run_range(192..640).unwrap())
+        .unwrap();
+    assert_eq!(merged, whole);
+    assert_eq!(merged.totals(), whole.totals());
+    // not aligned: equal to rounding
+    let odd = mc
+        .run_range(0..100)
+        .unwrap()
+        .merge(mc.run_range(100..640).unwrap())
+        .unwrap();
+    let (a, b) = (odd.totals(), whole.totals());
+    assert_eq!(a.tally, b.tally);
+    for (x, y) in [
+        (a.landing_x.mean, b.landing_x.mean),
+        (a.landing_x.std_dev, b.landing_x.std_dev),
+        (a.v_mag.std_dev, b.v_mag.std_dev),
+    ] {
+        assert!((x - y).abs() <= 1e-13 * y.abs(), "{x} vs {y}");
+    }
+    // non-contiguous shards are refused
+    assert!(mc
+        .run_range(0..64)
+        .unwrap()
+        .merge(mc.run_range(128..192).unwrap())
+        .is_err());
+}
+
+#[test]
+fn streaming_summary_equals_two_pass_on_the_outcomes() {
+    let run = engine(45.0, 900, 11, 2).run().unwrap();
+    let t = run.summary.totals();
+    let x: Vec<f64> = run.outcomes.iter().map(|o| o.landing.x).collect();
+    let v: Vec<f64> = run.outcomes.iter().map(|o| o.v_mag).collect();
+    for (s, d) in [(t.landing_x, describe(&x)), (t.v_mag, describe(&v))] {
+        assert_eq!(s.count, d.count);
+        assert!((s.mean - d.mean).abs() < 1e-12 * d.mean.abs());
+        assert!((s.std_dev - d.std_dev).abs() < 1e-11 * d.std_dev);
+        assert!((s.skewness - d.skewness).abs() < 1e-9);
+        assert!((s.kurtosis - d.kurtosis).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn zero_gusts_and_fixed_wind_reproduce_the_deterministic_flight() {
+    let mut sc = kordi_scenario(30.0).unwrap();
+    sc.wind_speed = WindSpeedSpec::Fixed(41.0);
+    sc.gust = GustSpec::Uniform(UniformGust::new(0.0, 0.0, StagePattern::default()).unwrap());
+    let run = MonteCarlo::builder(sc.clone())
+        .flights(50)
+        .seed(5)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let det = Simulation::builder()
+        .initial_state(sc.initial_state)
+        .wind_speed(41.0)
+        .record_planes(&[20.0, 30.0])
+        .build()
+        .unwrap()
+        .run_to_impact()
+        .unwrap();
+    assert_eq!(run.outcomes.len(), 50);
+    for o in &run.outcomes {
+        assert_eq!(o.landing, det.position());
+        assert_eq!(o.impact_velocity, det.velocity());
+        assert_eq!(o.flight_time, det.time());
+        assert_eq!(o.crossings, det.crossings);
+    }
+}
+
+#[test]
+fn failures_are_counted_with_reasons() {
+    // V_H ~ N(5, 10): about 31 % non-positive → counted, never dropped.
+    let mut sc = kordi_scenario(0.0).unwrap();
+    sc.time_limit = 0.3; // most positive-speed flights will not land by 0.3 s
+    let mc = MonteCarlo::builder(sc)
+        .flights(400)
+        .wind_speed_distribution(rand_distr::Normal::new(5.0, 10.0).unwrap())
+        .build()
+        .unwrap();
+    let run = mc.run().unwrap();
+    let t = run.summary.totals().tally;
+    assert_eq!(t.flights, 400);
+    assert_eq!(t.landed + t.failed(), 400);
+    assert_eq!(t.failed() as usize, run.failures.len());
+    assert!(t.invalid_wind_speed > 80 && t.invalid_wind_speed < 170, "{t:?}");
+    assert!(t.time_limit > 100, "{t:?}");
+    assert!(run
+        .failures
+        .iter()
+        .all(|f| (f.kind == FailureKind::InvalidWindSpeed) == !(f.wind_speed > 0.0)));
+}
+
+#[test]
+fn progress_reaches_the_total() {
+    use std::sync::{Arc, Mutex};
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let s2 = seen.clone();
+    let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
+        .flights(20_000)
+        .progress(move |d, t| s2.lock().unwrap().push((d, t)))
+        .build()
+        .unwrap();
+    mc.run_summary().unwrap();
+    let seen = seen.lock().unwrap();
+    assert!(seen.len() >= 3);
+    assert_eq!(*seen.last().unwrap(), (20_000, 20_000));
+    assert!(seen.windows(2).all(|w| w[0].0 < w[1].0));
+}
+
+#[test]
+fn bad_scenario_input_is_a_typed_error() {
+    let sc = kordi_scenario(0.0).unwrap();
+    let name = |r: windborne::Result<MonteCarlo>| match r {
+        Err(Error::InvalidParameter { name, .. }) => name,
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    };
+    assert_eq!(name(MonteCarlo::builder(sc.clone()).flights(0).build()), "flights");
+    let mut s = sc.clone();
+    s.wind_speed = WindSpeedSpec::Fixed(f64::NAN);
+    assert_eq!(name(MonteCarlo::builder(s.clone()).build()), "wind_speed.fixed");
+    s.wind_speed = WindSpeedSpec::Fixed(-40.0);
+    assert_eq!(name(MonteCarlo::builder(s).build()), "wind_speed.fixed");
+    assert!(windborne::wind_speed::Gumbel::from_mean_std(56.0, -1.0).is_err());
+    let mut s = sc.clone();
+    if let GustSpec::Uniform(g) = &mut s.gust {
+        g.vertical_max = -0.3;
+    }
+    assert_eq!(name(MonteCarlo::builder(s).build()), "gust.vertical_max");
+    let mut s = sc.clone();
+    s.gust = GustSpec::Uniform(UniformGust::new(0.2, 0.2, StagePattern::default()).unwrap());
+    if let GustSpec::Uniform(g) = &mut s.gust {
+        #[cfg(feature = "serde")]
+        {
+            // an empty mask or period 0 arriving through deserialisation is caught at build
+            g.pattern = serde_json::from_str(r#"{"mask":[false,false,false,false],"period":1}"#).unwrap();
+        }
+        #[cfg(not(feature = "serde"))]
+        {
+            g.vertical_max = f64::NAN;
+        }
+    }
+    assert!(MonteCarlo::builder(s).build().is_err());
+    assert_eq!(
+        name(MonteCarlo::builder(sc.clone()).time_step(0.0).build()),
+        "scenario.time_step"
+    );
+    assert_eq!(
+        name(MonteCarlo::builder(sc.clone()).flight_wind_ratio(f64::NAN).build()),
+        "scenario.flight_wind_ratio"
+    );
+    assert_eq!(
+        name(MonteCarlo::builder(sc.clone()).chunk_size(0).build()),
+        "chunk_size"
+    );
+    assert!(mc_range_error());
+}
+
+fn mc_range_error() -> bool {
+    let mc = engine(0.0, 10, 0, 1);
+    matches!(
+        mc.run_range(5..5),
+        Err(Error::InvalidParameter { name: "range.end", .. })
+    )
+}
