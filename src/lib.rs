@@ -69,3 +69,7 @@ pub mod prelude {
     pub use crate::state::RigidState;
     pub use crate::wind::MeanWind;
 }
+
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

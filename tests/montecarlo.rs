@@ -159,7 +159,7 @@ fn failures_are_counted_with_reasons() {
     assert!(run
         .failures
         .iter()
-        .all(|f| (f.kind == FailureKind::InvalidWindSpeed) == !(f.wind_speed > 0.0)));
+        .all(|f| (f.kind == FailureKind::InvalidWindSpeed) != (f.wind_speed > 0.0)));
 }
 
 #[test]

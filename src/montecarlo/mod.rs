@@ -389,7 +389,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         let mut current: Option<ChunkSummary> = None;
         for (k, item) in items.iter().enumerate() {
             let i = first + k as u64;
-            if current.is_some() && i % self.chunk_size == 0 {
+            if current.is_some() && i.is_multiple_of(self.chunk_size) {
                 summary.push_chunk(current.take().expect("some"));
             }
             let c = current.get_or_insert_with(|| ChunkSummary::new(i));

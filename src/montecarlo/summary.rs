@@ -207,7 +207,7 @@ impl Summary {
         let mut rest = next.chunks.into_iter();
         let last = self.chunks.last_mut().expect("non-empty");
         let first = rest.next().expect("non-empty");
-        if last.end % self.chunk_size != 0 {
+        if !last.end.is_multiple_of(self.chunk_size) {
             // The boundary splits a chunk: combine its two pieces.
             last.end = first.end;
             last.tally.add(&first.tally);
