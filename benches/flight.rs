@@ -1,1 +1,104 @@
-fn main() {}
+//! Criterion benchmarks: single flights, one derivative evaluation, coefficient lookups, and
+//! Monte Carlo throughput (flights per second) on 1 thread and on all threads.
+//!
+//! Run with `cargo bench --bench flight`; see BENCHMARKS.md for figures.
+
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
+use glam::DVec3;
+use std::hint::black_box;
+use std::time::Duration;
+use windborne::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
+use windborne::montecarlo::MonteCarlo;
+use windborne::prelude::*;
+use windborne::scenario::{kordi_scenario, start_state};
+
+fn single_flight(c: &mut Criterion) {
+    let mut g = c.benchmark_group("single_flight_0deg");
+    for h in [0.05, 0.005] {
+        let sim = Simulation::builder()
+            .initial_state(start_state(0.0))
+            .wind_speed(56.0)
+            .time_step(h)
+            .build()
+            .unwrap();
+        g.bench_with_input(BenchmarkId::from_parameter(h), &h, |b, _| {
+            b.iter_batched_ref(
+                || sim.clone(),
+                |s| black_box(s.run_to_contact().unwrap()),
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+fn derivative(c: &mut Criterion) {
+    let sim = Simulation::builder()
+        .initial_state(start_state(0.5))
+        .wind_speed(45.0)
+        .build()
+        .unwrap();
+    let state = RigidState {
+        velocity: DVec3::new(12.0, -3.0, 1.5),
+        angular_velocity: DVec3::new(0.4, 3.0, -7.0),
+        ..*sim.state()
+    };
+    let model = sim.model();
+    c.bench_function("derivative", |b| {
+        b.iter(|| black_box(model.derivative(black_box(&state), black_box(DVec3::new(45.0, 3.0, -8.0)))))
+    });
+}
+
+fn coefficients(c: &mut Criterion) {
+    let plate = Plate::roof_sheathing();
+    let analytic = AnalyticPlate::default();
+    let axis = CoefficientTable::uniform_axis(1.0);
+    let table = CoefficientTable::sample(&analytic, &plate, &axis, &axis).unwrap();
+    let args: Vec<(f64, f64)> = (0..64)
+        .map(|k| ((k as f64 * 0.0231) % 1.5707, (k as f64 * 0.0517) % 1.5707))
+        .collect();
+    let mut g = c.benchmark_group("coefficients_x64");
+    g.bench_function("analytic", |b| {
+        b.iter(|| {
+            args.iter()
+                .map(|&(e, y)| analytic.coefficients(black_box(e), y, 2.0).normal)
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("table_1deg", |b| {
+        b.iter(|| {
+            args.iter()
+                .map(|&(e, y)| table.coefficients(black_box(e), y, 2.0).normal)
+                .sum::<f64>()
+        })
+    });
+    g.finish();
+}
+
+fn monte_carlo(c: &mut Criterion) {
+    let flights = 20_000u64;
+    let mut g = c.benchmark_group("monte_carlo_0deg_summary");
+    g.throughput(Throughput::Elements(flights));
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(8));
+    let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+    for threads in [1, all] {
+        let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
+            .flights(flights)
+            .seed(1)
+            .threads(threads)
+            .build()
+            .unwrap();
+        g.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
+            b.iter(|| black_box(mc.run_summary().unwrap()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+    targets = single_flight, derivative, coefficients, monte_carlo
+}
+criterion_main!(benches);

@@ -8,23 +8,59 @@ use glam::DVec3;
 ///
 /// Fields are private so a `Plate` is always valid; construct with [`Plate::new`],
 /// [`Plate::from_density`] or a preset.
+/// Deserialisation validates like [`Plate::new`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "PlateSpec", into = "PlateSpec"))]
 pub struct Plate {
+    l_x: f64,
+    l_y: f64,
+    l_z: f64,
+    mass: f64,
+    /// √(l_Y² + l_Z²), cached for the damping moment.
+    diagonal: f64,
+}
+
+/// The serialised form of a [`Plate`]: dimensions (m) and mass (kg).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct PlateSpec {
     l_x: f64,
     l_y: f64,
     l_z: f64,
     mass: f64,
 }
 
+#[cfg(feature = "serde")]
+impl TryFrom<PlateSpec> for Plate {
+    type Error = crate::Error;
+    fn try_from(p: PlateSpec) -> Result<Self> {
+        Plate::new(p.l_x, p.l_y, p.l_z, p.mass)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Plate> for PlateSpec {
+    fn from(p: Plate) -> Self {
+        PlateSpec {
+            l_x: p.l_x,
+            l_y: p.l_y,
+            l_z: p.l_z,
+            mass: p.mass,
+        }
+    }
+}
+
 impl Plate {
     /// Plate of given dimensions (m) and mass (kg); each must be finite and > 0.
     pub fn new(l_x: f64, l_y: f64, l_z: f64, mass: f64) -> Result<Self> {
+        let (l_y, l_z) = (positive("plate.l_y", l_y)?, positive("plate.l_z", l_z)?);
         Ok(Self {
             l_x: positive("plate.l_x", l_x)?,
-            l_y: positive("plate.l_y", l_y)?,
-            l_z: positive("plate.l_z", l_z)?,
+            l_y,
+            l_z,
             mass: positive("plate.mass", mass)?,
+            diagonal: l_y.hypot(l_z),
         })
     }
 
@@ -37,12 +73,7 @@ impl Plate {
     /// Roof-sheathing panel of Kordi et al. (2010): 12.7 mm × 1.2 m (along the slope) ×
     /// 2.4 m (along the ridge), plywood at 600 kg/m³ → m = 21.9456 kg.
     pub fn roof_sheathing() -> Self {
-        Self {
-            l_x: 0.0127,
-            l_y: 1.2,
-            l_z: 2.4,
-            mass: 600.0 * 0.0127 * 1.2 * 2.4,
-        }
+        Self::new(0.0127, 1.2, 2.4, 600.0 * 0.0127 * 1.2 * 2.4).expect("valid preset")
     }
 
     /// Thickness along the plate normal **X_p**, m.
@@ -73,7 +104,7 @@ impl Plate {
     }
     /// Damping reference lengths ℓ = (√(l_Y²+l_Z²), l_Z, l_Y), m (PHYSICS.md §4).
     pub fn damping_lengths(&self) -> DVec3 {
-        DVec3::new(self.l_y.hypot(self.l_z), self.l_z, self.l_y)
+        DVec3::new(self.diagonal, self.l_z, self.l_y)
     }
 }
 

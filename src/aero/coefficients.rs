@@ -20,12 +20,22 @@ pub struct AeroCoefficients {
 pub trait CoefficientModel: Send + Sync {
     /// C_N and h at (ε, γ, AR).
     fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients;
+
+    /// Whether the model reads γ. When `false` the flight loop skips the atan2 that computes
+    /// it and passes `f64::NAN` as `gamma`. Default `true`.
+    fn uses_tilt(&self) -> bool {
+        true
+    }
 }
 
 impl<T: CoefficientModel + ?Sized> CoefficientModel for &T {
     #[inline]
     fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
         (**self).coefficients(epsilon, gamma, aspect_ratio)
+    }
+    #[inline]
+    fn uses_tilt(&self) -> bool {
+        (**self).uses_tilt()
     }
 }
 
@@ -34,12 +44,20 @@ impl<T: CoefficientModel + ?Sized> CoefficientModel for std::sync::Arc<T> {
     fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
         (**self).coefficients(epsilon, gamma, aspect_ratio)
     }
+    #[inline]
+    fn uses_tilt(&self) -> bool {
+        (**self).uses_tilt()
+    }
 }
 
 impl<T: CoefficientModel + ?Sized> CoefficientModel for Box<T> {
     #[inline]
     fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
         (**self).coefficients(epsilon, gamma, aspect_ratio)
+    }
+    #[inline]
+    fn uses_tilt(&self) -> bool {
+        (**self).uses_tilt()
     }
 }
 
@@ -74,6 +92,11 @@ impl CoefficientModel for AnalyticPlate {
             normal: self.c_n90 * (k * epsilon).tanh() / (k * FRAC_PI_2).tanh(),
             centre_of_pressure: 0.25 * (1.0 - epsilon / FRAC_PI_2),
         }
+    }
+    /// The analytic plate depends on γ only through AR.
+    #[inline]
+    fn uses_tilt(&self) -> bool {
+        false
     }
 }
 

@@ -33,14 +33,21 @@ impl FlowAngles {
     /// Flow angles for a body-axis relative velocity `u_body` over `plate`.
     #[inline]
     pub fn new(u_body: DVec3, plate: &Plate) -> Self {
+        Self::compute(u_body, plate, true)
+    }
+
+    /// As [`new`](Self::new); with `tilt = false` the tilt angle γ (one atan2) is not
+    /// computed and is `f64::NAN` (|cos γ|, |sin γ|, span, AR and chord are still exact).
+    #[inline]
+    pub fn compute(u_body: DVec3, plate: &Plate, tilt: bool) -> Self {
         let ux = u_body.x.abs();
         let (uy, uz) = (u_body.y.abs(), u_body.z.abs());
         let s = (u_body.y * u_body.y + u_body.z * u_body.z).sqrt();
         let speed = (u_body.x * u_body.x + s * s).sqrt();
         let (epsilon, gamma, cos_gamma, sin_gamma) = if s > 0.0 {
-            (ux.atan2(s), uz.atan2(uy), uy / s, uz / s)
+            (ux.atan2(s), if tilt { uz.atan2(uy) } else { f64::NAN }, uy / s, uz / s)
         } else {
-            (FRAC_PI_2, 0.0, 1.0, 0.0)
+            (FRAC_PI_2, if tilt { 0.0 } else { f64::NAN }, 1.0, 0.0)
         };
         let area = plate.area();
         let span = plate.l_z() * cos_gamma + plate.l_y() * sin_gamma;

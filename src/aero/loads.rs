@@ -79,7 +79,7 @@ pub fn body_loads<C: CoefficientModel + ?Sized>(
     u_body: DVec3,
     omega: DVec3,
 ) -> BodyLoads {
-    let flow = FlowAngles::new(u_body, plate);
+    let flow = FlowAngles::compute(u_body, plate, coefficients.uses_tilt());
     let coef = coefficients.coefficients(flow.epsilon, flow.gamma, flow.aspect_ratio);
     let delta = if options.rotational_normal_force {
         delta_normal_coefficient(&flow, epsilon_rate(u_body, omega))

@@ -13,7 +13,7 @@ pub const CSV_HEADER: &str = "epsilon_deg,gamma_deg,c_n,h";
 /// C_N and h on a rectangular grid of (ε, γ) nodes in degrees covering [0, 90] × [0, 90],
 /// interpolated bilinearly. The aspect-ratio argument of [`CoefficientModel`] is ignored:
 /// a table is made for one plate geometry (its AR(γ) is baked into the data).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CoefficientTable {
     epsilon_deg: Vec<f64>,
@@ -21,6 +21,10 @@ pub struct CoefficientTable {
     /// Row-major: index `i * gamma_deg.len() + j` for (epsilon_deg[i], gamma_deg[j]).
     c_n: Vec<f64>,
     h: Vec<f64>,
+    /// Uniform node spacing of each axis, when the nodes are exactly `first + i · step`
+    /// (enables an O(1) cell search with the same result as the binary search).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    uniform: [Option<f64>; 2],
 }
 
 impl CoefficientTable {
@@ -91,11 +95,13 @@ impl CoefficientTable {
                 gamma_deg: gam[k % gam.len()],
             });
         }
+        let uniform = [uniform_step(&eps), uniform_step(&gam)];
         Ok(Self {
             epsilon_deg: eps,
             gamma_deg: gam,
             c_n,
             h,
+            uniform,
         })
     }
 
@@ -206,11 +212,23 @@ impl CoefficientTable {
     }
 
     #[inline]
-    fn cell(nodes: &[f64], x: f64) -> (usize, f64) {
-        // Index i with nodes[i] <= x <= nodes[i+1], clamped to the grid (the grid covers
-        // [0, 90] and the flow angles never leave it, up to rounding).
+    fn cell(nodes: &[f64], uniform: Option<f64>, x: f64) -> (usize, f64) {
+        // Largest i in [0, n−2] with nodes[i] <= x (0 if none): the cell holding x, clamped to
+        // the grid (which covers [0, 90]; flow angles leave it only by rounding).
         let n = nodes.len();
-        let i = nodes.partition_point(|&v| v <= x).clamp(1, n - 1) - 1;
+        let i = match uniform {
+            Some(step) => {
+                let mut i = (((x - nodes[0]) / step).max(0.0) as usize).min(n - 2);
+                while i + 1 < n - 1 && nodes[i + 1] <= x {
+                    i += 1;
+                }
+                while i > 0 && nodes[i] > x {
+                    i -= 1;
+                }
+                i
+            }
+            None => nodes.partition_point(|&v| v <= x).clamp(1, n - 1) - 1,
+        };
         let t = (x - nodes[i]) / (nodes[i + 1] - nodes[i]);
         (i, t)
     }
@@ -219,8 +237,8 @@ impl CoefficientTable {
 impl CoefficientModel for CoefficientTable {
     #[inline]
     fn coefficients(&self, epsilon: f64, gamma: f64, _aspect_ratio: f64) -> AeroCoefficients {
-        let (i, t) = Self::cell(&self.epsilon_deg, epsilon.to_degrees());
-        let (j, u) = Self::cell(&self.gamma_deg, gamma.to_degrees());
+        let (i, t) = Self::cell(&self.epsilon_deg, self.uniform[0], epsilon.to_degrees());
+        let (j, u) = Self::cell(&self.gamma_deg, self.uniform[1], gamma.to_degrees());
         let ng = self.gamma_deg.len();
         let k00 = i * ng + j;
         let k10 = k00 + ng;
@@ -231,6 +249,23 @@ impl CoefficientModel for CoefficientTable {
             centre_of_pressure: bil(&self.h),
         }
     }
+}
+
+impl PartialEq for CoefficientTable {
+    /// Same nodes and values (the cached search hint is ignored).
+    fn eq(&self, o: &Self) -> bool {
+        self.epsilon_deg == o.epsilon_deg && self.gamma_deg == o.gamma_deg && self.c_n == o.c_n && self.h == o.h
+    }
+}
+
+/// `Some(step)` when `nodes[i] == nodes[0] + i · step` exactly for every node.
+fn uniform_step(nodes: &[f64]) -> Option<f64> {
+    let step = (nodes[nodes.len() - 1] - nodes[0]) / (nodes.len() - 1) as f64;
+    let ok = nodes
+        .iter()
+        .enumerate()
+        .all(|(i, &v)| (nodes[0] + i as f64 * step - v).abs() <= 1e-12 * step);
+    (ok && step > 0.0).then_some(step)
 }
 
 #[cfg(test)]
@@ -256,6 +291,30 @@ mod tests {
         // corners exactly
         let c = t.coefficients(std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, 1.0);
         assert_relative_eq!(c.normal, 1.0, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn uniform_fast_path_equals_binary_search() {
+        let p = Plate::roof_sheathing();
+        let axis = CoefficientTable::uniform_axis(1.0);
+        let t = CoefficientTable::sample(&AnalyticPlate::default(), &p, &axis, &axis).unwrap();
+        assert!(t.uniform[0].is_some() && t.uniform[1].is_some());
+        let slow = CoefficientTable {
+            uniform: [None, None],
+            ..t.clone()
+        };
+        for k in 0..20_000 {
+            // includes exact nodes, values just around them, and the ends
+            let e = (k as f64 * 0.0045).min(90.0);
+            let g = (90.0 - k as f64 * 0.0037).max(0.0);
+            for (ee, gg) in [(e, g), (e.round(), g.round()), (e.round() - 1e-13, g.round() + 1e-13)] {
+                let (a, b) = (
+                    t.coefficients(ee.to_radians(), gg.to_radians(), 1.0),
+                    slow.coefficients(ee.to_radians(), gg.to_radians(), 1.0),
+                );
+                assert_eq!(a, b, "{ee} {gg}");
+            }
+        }
     }
 
     #[test]
