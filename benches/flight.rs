@@ -55,7 +55,12 @@ fn coefficients(c: &mut Criterion) {
     let axis = CoefficientTable::uniform_axis(1.0);
     let table = CoefficientTable::sample(&analytic, &plate, &axis, &axis).unwrap();
     let args: Vec<(f64, f64)> = (0..64)
-        .map(|k| ((k as f64 * 0.0231) % 1.5707, (k as f64 * 0.0517) % 1.5707))
+        .map(|k| {
+            (
+                (k as f64 * 0.0231) % std::f64::consts::FRAC_PI_2,
+                (k as f64 * 0.0517) % std::f64::consts::FRAC_PI_2,
+            )
+        })
         .collect();
     let mut g = c.benchmark_group("coefficients_x64");
     g.bench_function("analytic", |b| {
