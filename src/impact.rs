@@ -2,6 +2,7 @@
 
 use crate::plate::Plate;
 use crate::state::canonical;
+use crate::targets::{FacadePass, Face};
 use glam::{DQuat, DVec3};
 
 /// The solid surface a flight ended on.
@@ -11,6 +12,13 @@ use glam::{DQuat, DVec3};
 pub enum Surface {
     /// The ground plane y = y_g.
     Ground,
+    /// A face of a building target.
+    Building {
+        /// Index of the building in the list given to the builder.
+        index: usize,
+        /// The face hit.
+        face: Face,
+    },
 }
 
 /// Kinetic energy split into its parts, J.
@@ -70,9 +78,26 @@ pub struct Contact {
     pub orientation: DQuat,
     /// Body angular velocity (linear interpolation), rad/s.
     pub angular_velocity: DVec3,
+    /// Outward unit normal of the surface at the contact.
+    pub normal: DVec3,
+    /// Angle between the velocity and the inward normal, rad (0: head-on, π/2: grazing).
+    pub incidence_angle: f64,
+    /// Point on the surface: for the ground (x, z); for a building face the
+    /// [`Building::face_coordinates`](crate::targets::Building::face_coordinates), m.
+    pub surface_point: (f64, f64),
 }
 
 impl Contact {
+    /// Angle between `velocity` and the inward normal −`normal`, rad.
+    pub(crate) fn incidence(velocity: DVec3, normal: DVec3) -> f64 {
+        let v = velocity.length();
+        if v == 0.0 {
+            0.0
+        } else {
+            (-velocity.dot(normal) / v).clamp(-1.0, 1.0).acos()
+        }
+    }
+
     /// Linear quaternion interpolation between consecutive step quaternions, renormalised and
     /// made canonical.
     pub(crate) fn lerp_orientation(a: DQuat, b: DQuat, tau: f64) -> DQuat {
@@ -95,11 +120,13 @@ pub struct Impact {
     /// First crossings of the recording planes that happened before the impact, in plane
     /// order (planes never reached are absent).
     pub crossings: Vec<PlaneCrossing>,
+    /// Every pass through a facade before (or at) the impact, in time order.
+    pub facade_passes: Vec<FacadePass>,
 }
 
 impl Impact {
     /// Builds the report for `plate` from a contact and the crossings.
-    pub fn new(plate: &Plate, contact: Contact, crossings: Vec<PlaneCrossing>) -> Self {
+    pub fn new(plate: &Plate, contact: Contact, crossings: Vec<PlaneCrossing>, facade_passes: Vec<FacadePass>) -> Self {
         let speed = contact.velocity.length();
         Self {
             speed,
@@ -107,7 +134,12 @@ impl Impact {
             kinetic_energy: KineticEnergy::of(plate, contact.velocity, contact.angular_velocity),
             contact,
             crossings,
+            facade_passes,
         }
+    }
+    /// The surface hit.
+    pub fn surface(&self) -> Surface {
+        self.contact.surface
     }
     /// Impact time, s.
     pub fn time(&self) -> f64 {

@@ -46,12 +46,14 @@ pub mod gust;
 pub mod impact;
 pub mod montecarlo;
 pub mod plate;
+pub mod risk;
 pub mod rng;
 pub mod scenario;
 pub mod simulation;
 pub mod state;
 pub mod stats;
 pub mod stepper;
+pub mod targets;
 pub mod wind;
 pub mod wind_speed;
 

@@ -10,6 +10,7 @@ use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
 use crate::state::RigidState;
 use crate::stepper::{first_root, rk4_step, HermiteSegment};
+use crate::targets::{check_outside, Building, Facade, FacadePass};
 use crate::wind::MeanWind;
 
 /// Default RK4 step, s (the paper's choice).
@@ -25,7 +26,7 @@ pub enum StepEvent {
     /// Advanced one full step and crossed this many recording planes for the first time
     /// (see [`Simulation::crossings`]).
     CrossedPlanes(usize),
-    /// Hit the ground inside the step; the flight is over. Crossings in the same step that
+    /// Hit the ground or a building inside the step; the flight is over. Crossings in the same step that
     /// were not later than the impact are included in the report.
     Impact(Box<Impact>),
 }
@@ -45,6 +46,8 @@ pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
     ground_height: f64,
     time_limit: f64,
     planes: Vec<f64>,
+    buildings: Vec<Building>,
+    facades: Vec<Facade>,
     rng: FlightRng,
 }
 
@@ -62,6 +65,8 @@ impl Default for SimulationBuilder {
             ground_height: 0.0,
             time_limit: DEFAULT_TIME_LIMIT,
             planes: Vec::new(),
+            buildings: Vec::new(),
+            facades: Vec::new(),
             rng: flight_rng(0, 0),
         }
     }
@@ -107,6 +112,8 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
             ground_height: self.ground_height,
             time_limit: self.time_limit,
             planes: self.planes,
+            buildings: self.buildings,
+            facades: self.facades,
             rng: self.rng,
         }
     }
@@ -124,6 +131,8 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
             ground_height: self.ground_height,
             time_limit: self.time_limit,
             planes: self.planes,
+            buildings: self.buildings,
+            facades: self.facades,
             rng: self.rng,
         }
     }
@@ -155,6 +164,17 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     /// Vertical recording planes x = X_k, m (default none; the paper uses 20 and 30).
     pub fn record_planes(mut self, planes: &[f64]) -> Self {
         self.planes = planes.to_vec();
+        self
+    }
+    /// Solid building targets: the flight ends at the first contact of the centroid with any
+    /// of them or with the ground (default none). The start must be outside all of them.
+    pub fn buildings(mut self, buildings: &[Building]) -> Self {
+        self.buildings = buildings.to_vec();
+        self
+    }
+    /// Facades that record every pass of the centroid without ending the flight (default none).
+    pub fn facades(mut self, facades: &[Facade]) -> Self {
+        self.facades = facades.to_vec();
         self
     }
     /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
@@ -195,6 +215,9 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
             t_max: self.time_limit,
             planes: self.planes,
             crossings: vec![None; n],
+            passes: Vec::with_capacity(PASS_CAPACITY * self.facades.len()),
+            buildings: self.buildings,
+            facades: self.facades,
             state: initial,
             step_index: 0,
             contact: None,
@@ -221,10 +244,16 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     t_max: f64,
     planes: Vec<f64>,
     crossings: Vec<Option<PlaneCrossing>>,
+    buildings: Vec<Building>,
+    facades: Vec<Facade>,
+    passes: Vec<FacadePass>,
     state: RigidState,
     step_index: u64,
     contact: Option<Contact>,
 }
+
+/// Facade passes per facade stored without reallocation (more are kept, but allocate).
+const PASS_CAPACITY: usize = 16;
 
 impl Simulation {
     /// A builder with the defaults: roof-sheathing plate, still air, no gusts, analytic
@@ -268,6 +297,18 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     pub fn crossings(&self) -> &[Option<PlaneCrossing>] {
         &self.crossings
     }
+    /// The building targets.
+    pub fn buildings(&self) -> &[Building] {
+        &self.buildings
+    }
+    /// The facades.
+    pub fn facades(&self) -> &[Facade] {
+        &self.facades
+    }
+    /// Facade passes so far, in time order.
+    pub fn facade_passes(&self) -> &[FacadePass] {
+        &self.passes
+    }
     /// The contact, once the flight has ended.
     pub fn contact(&self) -> Option<&Contact> {
         self.contact.as_ref()
@@ -306,6 +347,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 ground: self.ground,
             });
         }
+        check_outside(&self.buildings, initial.position)?;
         if let Some(r) = rng {
             self.rng = r;
         }
@@ -317,6 +359,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.step_index = 0;
         self.contact = None;
         self.crossings.iter_mut().for_each(|c| *c = None);
+        self.passes.clear();
         self.gust.reset(&mut self.rng);
         Ok(())
     }
@@ -380,6 +423,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             self.model.plate(),
             contact,
             self.crossings.iter().flatten().copied().collect(),
+            self.passes.clone(),
         )
     }
 
@@ -411,11 +455,19 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         }
         let seg = HermiteSegment::between(&self.state, &next, self.h);
         let ground = self.ground;
-        let impact_tau = if next.position.y <= ground && self.state.position.y > ground {
-            first_root(|tau| seg.position(tau).y - ground)
+        let mut hit: Option<(f64, Option<usize>)> = if next.position.y <= ground && self.state.position.y > ground {
+            first_root(|tau| seg.position(tau).y - ground).map(|t| (t, None))
         } else {
             None
         };
+        for (i, b) in self.buildings.iter().enumerate() {
+            if let Some(t) = b.first_contact(&seg) {
+                if hit.is_none_or(|(th, _)| t < th) {
+                    hit = Some((t, Some(i)));
+                }
+            }
+        }
+        let limit = hit.map_or(f64::INFINITY, |(t, _)| t);
         for (k, &x_k) in self.planes.iter().enumerate() {
             if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
                 continue;
@@ -423,7 +475,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             let Some(tau) = first_root(|tau| x_k - seg.position(tau).x) else {
                 continue;
             };
-            if impact_tau.is_some_and(|ti| tau > ti) {
+            if tau > limit {
                 continue;
             }
             self.crossings[k] = Some(PlaneCrossing {
@@ -434,14 +486,48 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 velocity: seg.velocity(tau),
             });
         }
-        if let Some(tau) = impact_tau {
+        for (k, f) in self.facades.iter().enumerate() {
+            let (d0, d1) = (f.distance(seg.p0), f.distance(seg.p1));
+            let side = if d0 > 0.0 && d1 <= 0.0 {
+                1.0
+            } else if d0 < 0.0 && d1 >= 0.0 {
+                -1.0
+            } else {
+                continue;
+            };
+            let Some(tau) = first_root(|tau| side * f.distance(seg.position(tau))) else {
+                continue;
+            };
+            // a facade on a wall records the pass at the contact itself
+            if tau > limit + 1e-12 {
+                continue;
+            }
+            let p = seg.position(tau);
+            if f.covers(p) {
+                self.passes.push(f.pass(k, t + tau * self.h, p, seg.velocity(tau)));
+            }
+        }
+        if let Some((tau, building)) = hit {
+            let position = seg.position(tau);
+            let velocity = seg.velocity(tau);
+            let (surface, normal, surface_point) = match building {
+                None => (Surface::Ground, glam::DVec3::Y, (position.x, position.z)),
+                Some(index) => {
+                    let b = &self.buildings[index];
+                    let (face, n) = b.face_at(position);
+                    (Surface::Building { index, face }, n, b.face_coordinates(face, position))
+                }
+            };
             self.contact = Some(Contact {
-                surface: Surface::Ground,
+                surface,
                 time: t + tau * self.h,
-                position: seg.position(tau),
-                velocity: seg.velocity(tau),
+                position,
+                velocity,
                 orientation: Contact::lerp_orientation(self.state.orientation, next.orientation, tau),
                 angular_velocity: self.state.angular_velocity.lerp(next.angular_velocity, tau),
+                normal,
+                incidence_angle: Contact::incidence(velocity, normal),
+                surface_point,
             });
             return Ok(true);
         }

@@ -95,7 +95,13 @@ impl HermiteSegment {
 #[inline]
 pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
     let k = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0)?;
-    let (mut lo, mut hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
+    Some(bisect_root((k - 1) as f64 / 8.0, k as f64 / 8.0, f))
+}
+
+/// Bisection of a bracket with `f(lo) > 0 >= f(hi)` to |Δτ| < 1e-15; returns the midpoint of
+/// the final bracket.
+#[inline]
+pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
     while hi - lo >= 1e-15 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
@@ -107,7 +113,7 @@ pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
             lo = mid;
         }
     }
-    Some(0.5 * (lo + hi))
+    0.5 * (lo + hi)
 }
 
 #[cfg(test)]

@@ -17,7 +17,7 @@ pub use summary::{ChunkSummary, QuantityMoments, Summary, SummaryStats, Tally};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::error::{Error, Result};
 use crate::gust::GustSpec;
-use crate::impact::{Contact, KineticEnergy};
+use crate::impact::{Contact, KineticEnergy, Surface};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
 use crate::simulation::Simulation;
@@ -266,6 +266,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             .ground_height(s.ground_height)
             .time_limit(s.time_limit)
             .record_planes(&s.planes)
+            .buildings(&s.buildings)
+            .facades(&s.facades)
             .build()
     }
 
@@ -297,7 +299,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             index,
             wind_speed: v_h,
             flight_time: c.time,
+            surface: c.surface,
             landing: c.position,
+            surface_point: c.surface_point,
+            incidence_angle: c.incidence_angle,
             impact_velocity: c.velocity,
             angular_velocity: c.angular_velocity,
             v_mag: speed / v_h,
@@ -305,6 +310,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             momentum: plate.mass() * speed,
             kinetic_energy: KineticEnergy::of(plate, c.velocity, c.angular_velocity),
             crossings: sim.crossings().iter().flatten().copied().collect(),
+            facade_passes: sim.facade_passes().to_vec(),
         }
     }
 
@@ -426,7 +432,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 self.fold_into(&mut summary, first, &buf, |c, r| match *r {
                     Record::Landed { wind_speed, contact } => {
                         let (p, v) = (contact.position, contact.velocity);
-                        c.push_landed(wind_speed, contact.time, p.x, p.z, v.length(), v.x)
+                        let on_building = contact.surface != Surface::Ground;
+                        c.push_landed(on_building, wind_speed, contact.time, p.x, p.z, v.length(), v.x)
                     }
                     Record::Failed(k) => c.push_failed(k),
                 });
@@ -469,6 +476,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 })?;
                 self.fold_into(&mut run.summary, first, &buf, |c, r| match r {
                     Ok(o) => c.push_landed(
+                        o.surface != Surface::Ground,
                         o.wind_speed,
                         o.flight_time,
                         o.landing.x,

@@ -1,6 +1,7 @@
 //! Per-flight results of a Monte Carlo run.
 
-use crate::impact::{KineticEnergy, PlaneCrossing};
+use crate::impact::{KineticEnergy, PlaneCrossing, Surface};
+use crate::targets::FacadePass;
 use glam::DVec3;
 
 /// Why a Monte Carlo flight produced no landing.
@@ -38,8 +39,14 @@ pub struct FlightOutcome {
     pub wind_speed: f64,
     /// Flight time, s.
     pub flight_time: f64,
-    /// Landing point (centroid on the ground), m.
+    /// The surface the flight ended on (the ground unless buildings are targets).
+    pub surface: Surface,
+    /// Contact point of the centroid (on the ground: the landing point), m.
     pub landing: DVec3,
+    /// Point on the surface hit (see [`Contact::surface_point`](crate::impact::Contact)), m.
+    pub surface_point: (f64, f64),
+    /// Angle between the impact velocity and the inward surface normal, rad.
+    pub incidence_angle: f64,
     /// Impact velocity, m/s.
     pub impact_velocity: DVec3,
     /// Body angular velocity at impact, rad/s.
@@ -54,4 +61,6 @@ pub struct FlightOutcome {
     pub kinetic_energy: KineticEnergy,
     /// First crossings of the recording planes, in plane order.
     pub crossings: Vec<PlaneCrossing>,
+    /// Facade passes, in time order.
+    pub facade_passes: Vec<FacadePass>,
 }

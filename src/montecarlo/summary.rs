@@ -11,8 +11,11 @@ use std::ops::Range;
 pub struct Tally {
     /// Flights attempted.
     pub flights: u64,
-    /// Flights that landed.
+    /// Flights that ended on a surface (ground or building).
     pub landed: u64,
+    /// Of those, flights that ended on a building target.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub building_contacts: u64,
     /// Failures: no impact before the time limit.
     pub time_limit: u64,
     /// Failures: non-finite state.
@@ -25,6 +28,7 @@ impl Tally {
     fn add(&mut self, o: &Tally) {
         self.flights += o.flights;
         self.landed += o.landed;
+        self.building_contacts += o.building_contacts;
         self.time_limit += o.time_limit;
         self.non_finite += o.non_finite;
         self.invalid_wind_speed += o.invalid_wind_speed;
@@ -35,7 +39,8 @@ impl Tally {
     }
 }
 
-/// Streaming moments of the summarised quantities over a set of flights.
+/// Streaming moments of the summarised quantities over a set of flights. "Landing" is the
+/// contact point, on a building when the flight ended on one.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct QuantityMoments {
@@ -90,12 +95,23 @@ impl ChunkSummary {
         }
     }
 
-    /// Adds the next flight (index `end`) that landed.
+    /// Adds the next flight (index `end`) that ended on a surface (`on_building`: a target).
     #[inline]
-    pub(crate) fn push_landed(&mut self, wind_speed: f64, time: f64, x: f64, z: f64, speed: f64, v_x: f64) {
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn push_landed(
+        &mut self,
+        on_building: bool,
+        wind_speed: f64,
+        time: f64,
+        x: f64,
+        z: f64,
+        speed: f64,
+        v_x: f64,
+    ) {
         self.end += 1;
         self.tally.flights += 1;
         self.tally.landed += 1;
+        self.tally.building_contacts += u64::from(on_building);
         let m = &mut self.moments;
         m.landing_x.push(x);
         m.landing_z.push(z);

@@ -13,6 +13,7 @@ use crate::gust::{GustModel, GustSpec};
 use crate::plate::Plate;
 use crate::simulation::{DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
 use crate::state::RigidState;
+use crate::targets::{Building, Facade};
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use glam::{DQuat, DVec3};
 
@@ -44,6 +45,12 @@ pub struct Scenario {
     pub time_limit: f64,
     /// Vertical recording planes x = X_k, m.
     pub planes: Vec<f64>,
+    /// Solid building targets (a flight ends on contact).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub buildings: Vec<Building>,
+    /// Recording facades.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub facades: Vec<Facade>,
     /// Suggested number of Monte Carlo flights.
     pub flights: usize,
 }
@@ -64,6 +71,8 @@ impl Default for Scenario {
             ground_height: 0.0,
             time_limit: DEFAULT_TIME_LIMIT,
             planes: vec![20.0, 30.0],
+            buildings: Vec::new(),
+            facades: Vec::new(),
             flights: 1000,
         }
     }

@@ -1,0 +1,365 @@
+//! A gable-roofed building as a convex solid (PHYSICS.md §7 geometry).
+
+use crate::error::{finite, finite_vec, positive, Error, Result};
+use crate::scenario::rotate_y;
+use crate::stepper::{bisect_root, HermiteSegment};
+use glam::DVec3;
+
+/// A face of a [`Building`]. U is the building's local axis across the ridge (global x before
+/// the heading turn), W the axis along the ridge (global z before the turn).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Face {
+    /// Eave wall at u = −width/2.
+    WallMinusU,
+    /// Eave wall at u = +width/2.
+    WallPlusU,
+    /// Gable-end wall at w = −length/2.
+    WallMinusW,
+    /// Gable-end wall at w = +length/2.
+    WallPlusW,
+    /// Roof slope on the u < 0 side (for a flat roof: the roof).
+    RoofMinusU,
+    /// Roof slope on the u > 0 side.
+    RoofPlusU,
+}
+
+const FACES: [Face; 6] = [
+    Face::WallMinusU,
+    Face::WallPlusU,
+    Face::WallMinusW,
+    Face::WallPlusW,
+    Face::RoofMinusU,
+    Face::RoofPlusU,
+];
+
+/// A building: rectangular footprint (`width` across the ridge, `length` along it) centred at
+/// `centre` (x, base height, z), turned by `heading` about the vertical with the rotation
+/// R_y(heading) of PHYSICS.md §7 (x' = x cos a + z sin a, z' = −x sin a + z cos a); walls up to
+/// `eave_height`, a gable prism up to `ridge_height` (ridge along the local W axis at u = 0;
+/// `ridge_height == eave_height` gives a flat roof). Heights are above the base. The solid is
+/// convex: seven half-spaces n·p ≤ d (four walls, two roof planes, the base).
+/// Deserialisation validates like [`Building::new`].
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "BuildingSpec", into = "BuildingSpec"))]
+pub struct Building {
+    centre: DVec3,
+    width: f64,
+    length: f64,
+    heading: f64,
+    eave_height: f64,
+    ridge_height: f64,
+    planes: [(DVec3, f64); 7],
+    bounds: (DVec3, DVec3),
+}
+
+/// Serialised form of a [`Building`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct BuildingSpec {
+    centre: DVec3,
+    width: f64,
+    length: f64,
+    heading: f64,
+    eave_height: f64,
+    ridge_height: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<BuildingSpec> for Building {
+    type Error = Error;
+    fn try_from(b: BuildingSpec) -> Result<Self> {
+        Building::new(b.centre, b.width, b.length, b.heading, b.eave_height, b.ridge_height)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Building> for BuildingSpec {
+    fn from(b: Building) -> Self {
+        BuildingSpec {
+            centre: b.centre,
+            width: b.width,
+            length: b.length,
+            heading: b.heading,
+            eave_height: b.eave_height,
+            ridge_height: b.ridge_height,
+        }
+    }
+}
+
+impl Building {
+    /// Validated building. Errors: sizes or heights ≤ 0 or non-finite, NaN centre or heading,
+    /// ridge below eave.
+    pub fn new(
+        centre: DVec3,
+        width: f64,
+        length: f64,
+        heading: f64,
+        eave_height: f64,
+        ridge_height: f64,
+    ) -> Result<Self> {
+        finite_vec("building.centre", centre)?;
+        positive("building.width", width)?;
+        positive("building.length", length)?;
+        finite("building.heading", heading)?;
+        positive("building.eave_height", eave_height)?;
+        finite("building.ridge_height", ridge_height)?;
+        if ridge_height < eave_height {
+            return Err(Error::InvalidParameter {
+                name: "building.ridge_height",
+                value: ridge_height,
+                reason: "must be >= eave_height",
+            });
+        }
+        let mut b = Self {
+            centre,
+            width,
+            length,
+            heading,
+            eave_height,
+            ridge_height,
+            planes: [(DVec3::ZERO, 0.0); 7],
+            bounds: (DVec3::ZERO, DVec3::ZERO),
+        };
+        b.prepare();
+        Ok(b)
+    }
+
+    /// The Kordi et al. (2010) test building for wind direction `direction` (radians):
+    /// 9.14 m × 10.38 m, eaves 6 m, pitch 1:3 (ridge 7.52 m), centred at the origin and turned
+    /// by R_y(−θ_w) like the release point.
+    pub fn kordi(direction: f64) -> Self {
+        Self::new(DVec3::ZERO, 9.14, 10.38, -direction, 6.0, 6.0 + 9.14 / 6.0).expect("valid preset")
+    }
+
+    /// The same building moved so that its footprint centre is at (x, z) and its base at y.
+    pub fn with_centre(&self, centre: DVec3) -> Result<Self> {
+        Self::new(
+            centre,
+            self.width,
+            self.length,
+            self.heading,
+            self.eave_height,
+            self.ridge_height,
+        )
+    }
+
+    fn prepare(&mut self) {
+        let (hw, hl) = (0.5 * self.width, 0.5 * self.length);
+        let rise = self.ridge_height - self.eave_height;
+        let to_global = |v: DVec3| rotate_y(v, self.heading);
+        let c = self.centre;
+        let plane = |n_local: DVec3, point_local: DVec3| {
+            let n = to_global(n_local.normalize());
+            (n, n.dot(c + to_global(point_local)))
+        };
+        // roof u>0 side: y − eave ≤ rise (1 − u/hw) ⇔ (rise/hw) u + y ≤ eave + rise
+        let ridge = DVec3::new(0.0, self.ridge_height, 0.0);
+        self.planes = [
+            plane(DVec3::new(-1.0, 0.0, 0.0), DVec3::new(-hw, 0.0, 0.0)),
+            plane(DVec3::new(1.0, 0.0, 0.0), DVec3::new(hw, 0.0, 0.0)),
+            plane(DVec3::new(0.0, 0.0, -1.0), DVec3::new(0.0, 0.0, -hl)),
+            plane(DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 0.0, hl)),
+            plane(DVec3::new(-rise / hw, 1.0, 0.0), ridge),
+            plane(DVec3::new(rise / hw, 1.0, 0.0), ridge),
+            plane(DVec3::new(0.0, -1.0, 0.0), DVec3::ZERO),
+        ];
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for (su, sw) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
+            let p = c + to_global(DVec3::new(su * hw, 0.0, sw * hl));
+            lo = lo.min(p);
+            hi = hi.max(p + DVec3::new(0.0, self.ridge_height, 0.0));
+        }
+        self.bounds = (lo, hi);
+    }
+
+    /// Footprint centre and base height, m.
+    pub fn centre(&self) -> DVec3 {
+        self.centre
+    }
+    /// Width across the ridge, m.
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+    /// Length along the ridge, m.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+    /// Heading a of the rotation R_y(a), rad.
+    pub fn heading(&self) -> f64 {
+        self.heading
+    }
+    /// Eave height above the base, m.
+    pub fn eave_height(&self) -> f64 {
+        self.eave_height
+    }
+    /// Ridge height above the base, m.
+    pub fn ridge_height(&self) -> f64 {
+        self.ridge_height
+    }
+    /// Axis-aligned bounding box (min, max), m.
+    pub fn bounds(&self) -> (DVec3, DVec3) {
+        self.bounds
+    }
+
+    /// Signed distance-like function: max over the faces of n·p − d; > 0 outside, ≤ 0 inside
+    /// (equal to the Euclidean distance to the nearest face plane for points just outside it).
+    #[inline]
+    pub fn signed_distance(&self, p: DVec3) -> f64 {
+        self.planes
+            .iter()
+            .map(|(n, d)| n.dot(p) - d)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// True when `p` is inside or on the solid.
+    pub fn contains(&self, p: DVec3) -> bool {
+        self.signed_distance(p) <= 0.0
+    }
+
+    /// The wall or roof face nearest to `p` (the one of the six whose plane attains the
+    /// largest n·p − d; the base is not a face) and its outward unit normal.
+    pub fn face_at(&self, p: DVec3) -> (Face, DVec3) {
+        let (k, _) = self.planes[..6]
+            .iter()
+            .enumerate()
+            .map(|(k, (n, d))| (k, n.dot(p) - d))
+            .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        (FACES[k], self.planes[k].0)
+    }
+
+    /// Position on a face: for walls (horizontal offset along the wall from its centre line,
+    /// height above the base); for roofs (offset along the ridge, height above the base), m.
+    pub fn face_coordinates(&self, face: Face, p: DVec3) -> (f64, f64) {
+        let local = rotate_y(p - self.centre, -self.heading);
+        match face {
+            Face::WallMinusU | Face::WallPlusU | Face::RoofMinusU | Face::RoofPlusU => (local.z, local.y),
+            Face::WallMinusW | Face::WallPlusW => (local.x, local.y),
+        }
+    }
+
+    /// First entry of the Hermite path `seg` into the solid within the step: (τ, face, normal).
+    /// Samples τ = k/8; a sample inside brackets the root; between samples, a chord that
+    /// crosses the solid (slab clipping) is checked at its mid-crossing point on the curve, so
+    /// corner clips are not skipped.
+    pub fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {
+        // Prefilter: the path stays within 0.15 h (|v0 − c| + |v1 − c|) of its chord.
+        let chord_v = (seg.p1 - seg.p0) / seg.h;
+        let margin = 0.15 * seg.h * ((seg.v0 - chord_v).length() + (seg.v1 - chord_v).length()) + 1e-9;
+        let lo = seg.p0.min(seg.p1) - DVec3::splat(margin);
+        let hi = seg.p0.max(seg.p1) + DVec3::splat(margin);
+        if lo.cmpgt(self.bounds.1).any() || hi.cmplt(self.bounds.0).any() {
+            return None;
+        }
+        let f = |tau: f64| self.signed_distance(seg.position(tau));
+        let mut prev = seg.p0;
+        if f(0.0) <= 0.0 {
+            return Some(0.0);
+        }
+        for k in 1..=8 {
+            let (ta, tb) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
+            let p = seg.position(tb);
+            if self.signed_distance(p) <= 0.0 {
+                return Some(bisect_root(ta, tb, f));
+            }
+            if let Some((s_in, s_out)) = self.clip(prev, p) {
+                let tm = ta + 0.5 * (s_in + s_out) * (tb - ta);
+                if f(tm) <= 0.0 {
+                    return Some(bisect_root(ta, tm, f));
+                }
+            }
+            prev = p;
+        }
+        None
+    }
+
+    /// Parameter interval [s_in, s_out] ⊂ [0, 1] of the segment a→b inside the solid.
+    fn clip(&self, a: DVec3, b: DVec3) -> Option<(f64, f64)> {
+        let d = b - a;
+        let (mut s0, mut s1) = (0.0f64, 1.0f64);
+        for (n, c) in &self.planes {
+            let num = c - n.dot(a);
+            let den = n.dot(d);
+            if den == 0.0 {
+                if num < 0.0 {
+                    return None;
+                }
+            } else {
+                let s = num / den;
+                if den < 0.0 {
+                    s0 = s0.max(s);
+                } else {
+                    s1 = s1.min(s);
+                }
+            }
+            if s0 > s1 {
+                return None;
+            }
+        }
+        Some((s0, s1))
+    }
+}
+
+/// Checks a start point is not inside any building.
+pub(crate) fn check_outside(buildings: &[Building], p: DVec3) -> Result<()> {
+    for b in buildings {
+        if b.contains(p) {
+            return Err(Error::InvalidParameter {
+                name: "initial_state.position",
+                value: b.signed_distance(p),
+                reason: "starts inside a building (value: signed distance, m)",
+            });
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kordi_building_geometry() {
+        let b = Building::kordi(0.0);
+        assert!((b.ridge_height() - 7.523_333).abs() < 1e-5);
+        assert!(b.contains(DVec3::new(0.0, 7.5, 0.0)));
+        assert!(!b.contains(DVec3::new(0.0, 7.53, 0.0)));
+        assert!(b.contains(DVec3::new(4.5, 6.0, 5.0)));
+        assert!(!b.contains(DVec3::new(4.6, 1.0, 0.0)));
+        // the Kordi release point sits 0.24 m above the roof (PHYSICS.md §7): outside
+        let p = DVec3::new(0.6, 7.56, 3.7);
+        assert!(!b.contains(p));
+        let roof_y: f64 = 6.0 + (9.14 / 6.0) * (1.0 - 0.6 / 4.57);
+        assert!((7.56 - roof_y - 0.24).abs() < 0.005);
+        // a rotated building turns its release point with it
+        let b30 = Building::kordi(30f64.to_radians());
+        let p30 = rotate_y(p, -30f64.to_radians());
+        assert!((b30.signed_distance(p30) - b.signed_distance(p)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn invalid_buildings() {
+        let c = DVec3::ZERO;
+        let name = |r: Result<Building>| match r {
+            Err(Error::InvalidParameter { name, .. }) => name,
+            _ => panic!(),
+        };
+        assert_eq!(name(Building::new(c, 0.0, 10.0, 0.0, 6.0, 7.0)), "building.width");
+        assert_eq!(name(Building::new(c, 9.0, -1.0, 0.0, 6.0, 7.0)), "building.length");
+        assert_eq!(
+            name(Building::new(c, 9.0, 10.0, 0.0, 6.0, 5.0)),
+            "building.ridge_height"
+        );
+        assert_eq!(
+            name(Building::new(DVec3::new(f64::NAN, 0.0, 0.0), 9.0, 10.0, 0.0, 6.0, 7.0)),
+            "building.centre"
+        );
+        assert_eq!(
+            name(Building::new(c, 9.0, 10.0, f64::NAN, 6.0, 7.0)),
+            "building.heading"
+        );
+        assert_eq!(name(Building::new(c, 9.0, 10.0, 0.0, 0.0, 7.0)), "building.eave_height");
+    }
+}

@@ -1,0 +1,140 @@
+//! Facades: finite vertical rectangles that record every pass of the centroid.
+
+use crate::error::{finite, finite_vec, positive, Result};
+use crate::scenario::rotate_y;
+use glam::DVec3;
+
+/// A finite rectangle in a vertical plane (a window, a door, a wall panel): bottom edge centred
+/// at `bottom_centre`, `width` × `height` (m), outward normal R_y(heading)·(−1, 0, 0) — with
+/// heading 0 it faces upwind (−x), like the windward wall of a building turned by the same
+/// heading. Passes in either direction are recorded; they do not end the flight.
+/// Deserialisation validates like [`Facade::new`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "FacadeSpec", into = "FacadeSpec"))]
+pub struct Facade {
+    bottom_centre: DVec3,
+    width: f64,
+    height: f64,
+    heading: f64,
+    normal: DVec3,
+    tangent: DVec3,
+}
+
+/// Serialised form of a [`Facade`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct FacadeSpec {
+    bottom_centre: DVec3,
+    width: f64,
+    height: f64,
+    heading: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<FacadeSpec> for Facade {
+    type Error = crate::Error;
+    fn try_from(f: FacadeSpec) -> Result<Self> {
+        Facade::new(f.bottom_centre, f.width, f.height, f.heading)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Facade> for FacadeSpec {
+    fn from(f: Facade) -> Self {
+        FacadeSpec {
+            bottom_centre: f.bottom_centre,
+            width: f.width,
+            height: f.height,
+            heading: f.heading,
+        }
+    }
+}
+
+/// One pass of the centroid through a [`Facade`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FacadePass {
+    /// Index of the facade in the list given to the builder.
+    pub facade: usize,
+    /// Time, s.
+    pub time: f64,
+    /// Centroid position, m.
+    pub position: DVec3,
+    /// Centroid velocity, m/s.
+    pub velocity: DVec3,
+    /// Horizontal offset along the facade from its centre line, m (positive along
+    /// ŷ × normal).
+    pub lateral: f64,
+    /// Height above the facade's bottom edge, m.
+    pub height: f64,
+    /// True when moving against the outward normal (hitting the outside face).
+    pub inbound: bool,
+    /// Angle between the velocity and the facade normal, rad (0: head-on).
+    pub incidence_angle: f64,
+}
+
+impl Facade {
+    /// Validated facade (sizes > 0, finite position and heading).
+    pub fn new(bottom_centre: DVec3, width: f64, height: f64, heading: f64) -> Result<Self> {
+        finite_vec("facade.bottom_centre", bottom_centre)?;
+        positive("facade.width", width)?;
+        positive("facade.height", height)?;
+        finite("facade.heading", heading)?;
+        let normal = rotate_y(DVec3::new(-1.0, 0.0, 0.0), heading);
+        Ok(Self {
+            bottom_centre,
+            width,
+            height,
+            heading,
+            normal,
+            tangent: DVec3::Y.cross(normal),
+        })
+    }
+
+    /// An unbounded vertical plane x = `x` facing upwind (the paper's recording planes), as a
+    /// facade 1e9 m wide and tall.
+    pub fn plane_x(x: f64) -> Result<Self> {
+        Self::new(DVec3::new(x, -5e8, 0.0), 1e9, 1e9, 0.0)
+    }
+
+    /// Outward unit normal.
+    pub fn normal(&self) -> DVec3 {
+        self.normal
+    }
+    /// Signed distance of `p` from the facade plane along the normal, m.
+    #[inline]
+    pub fn distance(&self, p: DVec3) -> f64 {
+        self.normal.dot(p - self.bottom_centre)
+    }
+    /// (lateral offset, height above bottom) of a point in the plane, m.
+    pub fn coordinates(&self, p: DVec3) -> (f64, f64) {
+        let d = p - self.bottom_centre;
+        (self.tangent.dot(d), d.y)
+    }
+    /// True when the in-plane coordinates lie within the rectangle (edges included).
+    pub fn covers(&self, p: DVec3) -> bool {
+        let (s, y) = self.coordinates(p);
+        s.abs() <= 0.5 * self.width && (0.0..=self.height).contains(&y)
+    }
+    /// Builds the pass record at a located crossing.
+    pub(crate) fn pass(&self, facade: usize, time: f64, position: DVec3, velocity: DVec3) -> FacadePass {
+        let (lateral, height) = self.coordinates(position);
+        let vn = velocity.dot(self.normal);
+        let speed = velocity.length();
+        FacadePass {
+            facade,
+            time,
+            position,
+            velocity,
+            lateral,
+            height,
+            inbound: vn < 0.0,
+            incidence_angle: if speed > 0.0 {
+                (vn.abs() / speed).clamp(0.0, 1.0).acos()
+            } else {
+                0.0
+            },
+        }
+    }
+}

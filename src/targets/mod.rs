@@ -1,0 +1,13 @@
+//! Targets: solid buildings that end a flight on contact, and facades (finite vertical
+//! rectangles) that record every pass of the centroid without ending it.
+//!
+//! Contact and passes are of the plate's **centroid** (a point): a panel whose edge brushes a
+//! wall while its centroid stays clear does not hit. Both are located inside the step on the
+//! cubic Hermite interpolant, like the ground impact (PHYSICS.md §5).
+
+mod building;
+mod facade;
+
+pub(crate) use building::check_outside;
+pub use building::{Building, Face};
+pub use facade::{Facade, FacadePass};
