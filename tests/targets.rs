@@ -1,0 +1,299 @@
+//! Buildings and facades: analytic contacts, misses, corner clips, probabilities.
+
+use glam::{DQuat, DVec3};
+use windborne::montecarlo::MonteCarlo;
+use windborne::prelude::*;
+use windborne::risk::{wilson_interval, BuildingHits, FacadeHits, Z95};
+use windborne::rng::{flight_rng, unit_f64};
+use windborne::scenario::kordi_scenario;
+use windborne::targets::{Building, Facade, Face};
+
+/// Straight-line flight: no air, no gravity, constant velocity.
+fn coast(start: DVec3, velocity: DVec3, h: f64, buildings: &[Building], facades: &[Facade]) -> Result<Impact> {
+    Simulation::builder()
+        .initial_state(RigidState {
+            velocity,
+            ..RigidState::at_rest(start, DQuat::IDENTITY)
+        })
+        .environment(Environment {
+            air_density: 0.0,
+            gravity: 0.0,
+        })
+        .buildings(buildings)
+        .facades(facades)
+        .time_step(h)
+        .time_limit(10.0)
+        .build()?
+        .run_to_impact()
+}
+
+#[test]
+fn constant_velocity_hits_the_wall_at_the_analytic_point_and_time() {
+    let b = Building::kordi(0.0);
+    for h in [0.05, 0.37] {
+        let imp = coast(
+            DVec3::new(-20.0, 3.0, 1.0),
+            DVec3::new(10.0, 0.0, 0.0),
+            h,
+            &[b.clone()],
+            &[],
+        )
+        .unwrap();
+        assert_eq!(
+            imp.surface(),
+            Surface::Building {
+                index: 0,
+                face: Face::WallMinusU
+            }
+        );
+        assert!((imp.time() - (20.0 - 4.57) / 10.0).abs() < 1e-12, "{}", imp.time());
+        assert!((imp.position() - DVec3::new(-4.57, 3.0, 1.0)).length() < 1e-10);
+        assert!(imp.contact.incidence_angle.abs() < 1e-7);
+        assert_eq!(imp.contact.normal, DVec3::new(-1.0, 0.0, 0.0));
+        assert!((imp.contact.surface_point.0 - 1.0).abs() < 1e-10 && (imp.contact.surface_point.1 - 3.0).abs() < 1e-10);
+    }
+}
+
+#[test]
+fn oblique_hit_on_a_rotated_building() {
+    // Building turned by 30°: its −U wall normal is R_y(a)(−1,0,0); fly along −normal.
+    let a = 30f64.to_radians();
+    let b = Building::new(DVec3::new(5.0, 0.0, -2.0), 8.0, 12.0, a, 5.0, 6.0).unwrap();
+    let n = windborne::scenario::rotate_y(DVec3::new(-1.0, 0.0, 0.0), a);
+    let target = DVec3::new(5.0, 2.5, -2.0) + n * 4.0; // centre of the −U wall at 2.5 m
+    let start = target + n * 15.0 + DVec3::new(0.0, 0.0, 0.0);
+    let imp = coast(start, -n * 20.0, 0.1, &[b], &[]).unwrap();
+    assert_eq!(
+        imp.surface(),
+        Surface::Building {
+            index: 0,
+            face: Face::WallMinusU
+        }
+    );
+    assert!((imp.time() - 0.75).abs() < 1e-12);
+    assert!((imp.position() - target).length() < 1e-10);
+}
+
+#[test]
+fn passing_beside_records_no_hit() {
+    let b = Building::kordi(0.0);
+    // 1 cm beside the gable-end wall at z = 5.19
+    let r = coast(
+        DVec3::new(-20.0, 3.0, 5.20),
+        DVec3::new(10.0, 0.0, 0.0),
+        0.05,
+        &[b.clone()],
+        &[],
+    );
+    assert_eq!(r, Err(Error::TimeLimit { t_max: 10.0 }));
+    // over the ridge (7.5233 m) by 1 cm
+    let r = coast(
+        DVec3::new(-20.0, 7.5334, 0.0),
+        DVec3::new(10.0, 0.0, 0.0),
+        0.05,
+        &[b],
+        &[],
+    );
+    assert!(matches!(r, Err(Error::TimeLimit { .. })));
+}
+
+#[test]
+fn corner_clip_between_samples_is_caught_and_counts_once() {
+    // Diagonal path through the vertical edge at (−4.57, ·, −5.19), clipping 2 cm of the corner,
+    // with a large step so that no τ = k/8 sample falls inside.
+    let b = Building::kordi(0.0);
+    let corner = DVec3::new(-4.57, 3.0, -5.19);
+    let dir = DVec3::new(1.0, 0.0, -1.0).normalize();
+    let inward = DVec3::new(1.0, 0.0, 1.0).normalize() * 0.02;
+    let start = corner + inward - dir * 29.0; // the corner lies midway between two samples
+    let imp = coast(start, dir * 40.0, 0.4, &[b.clone()], &[]).unwrap();
+    assert!(matches!(
+        imp.surface(),
+        Surface::Building {
+            index: 0,
+            face: Face::WallMinusU | Face::WallMinusW
+        }
+    ));
+    assert!((imp.position() - corner).length() < 0.05);
+    // the same path 2 cm outside misses
+    let miss = coast(corner - inward - dir * 29.0, dir * 40.0, 0.4, &[b], &[]);
+    assert!(matches!(miss, Err(Error::TimeLimit { .. })));
+}
+
+#[test]
+fn roof_hit_incidence_is_the_pitch_angle() {
+    let b = Building::kordi(0.0);
+    let imp = coast(DVec3::new(2.0, 12.0, 0.0), DVec3::new(0.0, -5.0, 0.0), 0.05, &[b], &[]).unwrap();
+    assert_eq!(
+        imp.surface(),
+        Surface::Building {
+            index: 0,
+            face: Face::RoofPlusU
+        }
+    );
+    let pitch = (9.14f64 / 6.0 / 4.57).atan();
+    assert!((imp.contact.incidence_angle - pitch).abs() < 1e-9);
+    let roof_y = 6.0 + 9.14 / 6.0 * (1.0 - 2.0 / 4.57);
+    assert!((imp.position().y - roof_y).abs() < 1e-10);
+}
+
+#[test]
+fn facades_record_passes_without_ending_the_flight() {
+    // a 2 m × 2 m window at x = 10, centred at z = 0, from y = 2 to 4
+    let window = Facade::new(DVec3::new(10.0, 2.0, 0.0), 2.0, 2.0, 0.0).unwrap();
+    let wall = Building::new(DVec3::new(30.0, 0.0, 0.0), 4.0, 20.0, 0.0, 8.0, 8.0).unwrap();
+    let on_wall = Facade::new(DVec3::new(28.0, 0.0, 0.0), 6.0, 6.0, 0.0).unwrap();
+    let imp = coast(
+        DVec3::new(0.0, 3.0, 0.5),
+        DVec3::new(10.0, 0.0, 0.0),
+        0.07,
+        &[wall],
+        &[window, on_wall],
+    )
+    .unwrap();
+    assert_eq!(imp.facade_passes.len(), 2, "{:?}", imp.facade_passes);
+    let p = imp.facade_passes[0];
+    assert_eq!(p.facade, 0);
+    assert!((p.time - 1.0).abs() < 1e-12 && p.inbound);
+    assert!((p.lateral + 0.5).abs() < 1e-10 || (p.lateral - 0.5).abs() < 1e-10);
+    assert!((p.height - 1.0).abs() < 1e-10);
+    // the facade on the wall records the pass at the contact itself
+    assert_eq!(imp.facade_passes[1].facade, 1);
+    assert!((imp.facade_passes[1].time - imp.time()).abs() < 1e-12);
+    // beside the window: no pass
+    let imp = coast(
+        DVec3::new(0.0, 3.0, 1.5),
+        DVec3::new(10.0, 0.0, 0.0),
+        0.07,
+        &[],
+        &[window],
+    );
+    assert!(matches!(imp, Err(Error::TimeLimit { .. })));
+}
+
+#[test]
+fn wide_wall_is_always_hit_far_wall_never() {
+    let mut sc = kordi_scenario(0.0).unwrap();
+    sc.buildings = vec![Building::new(DVec3::new(30.0, 0.0, 0.0), 4.0, 2000.0, 0.0, 500.0, 500.0).unwrap()];
+    let run = MonteCarlo::builder(sc.clone())
+        .flights(300)
+        .seed(4)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let hits = BuildingHits::from_run(&run, 0);
+    assert_eq!(hits.hit.hits, 300);
+    assert_eq!(hits.hit.probability, 1.0);
+    assert_eq!(run.summary.totals().tally.building_contacts, 300);
+    assert!(hits.hit.interval95.0 > 0.98);
+    // momentum exceedance at 0 is 1, beyond every hit is 0
+    let ex = hits.momentum_exceedance(&[0.0, 1e9]);
+    assert_eq!((ex[0].given_hit, ex[1].given_hit), (1.0, 0.0));
+    sc.buildings = vec![Building::new(DVec3::new(5000.0, 0.0, 0.0), 4.0, 20.0, 0.0, 5.0, 5.0).unwrap()];
+    let run = MonteCarlo::builder(sc)
+        .flights(300)
+        .seed(4)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    assert_eq!(BuildingHits::from_run(&run, 0).hit.hits, 0);
+}
+
+#[test]
+fn facade_probabilities_from_a_run() {
+    let mut sc = kordi_scenario(0.0).unwrap();
+    sc.facades = vec![Facade::new(DVec3::new(20.0, -1000.0, 0.0), 1e4, 1e4, 0.0).unwrap()];
+    let run = MonteCarlo::builder(sc)
+        .flights(200)
+        .seed(2)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let f = FacadeHits::from_run(&run, 0, Plate::roof_sheathing().mass());
+    // the unbounded plane x = 20 is crossed exactly when the x = 20 m recording plane is
+    let crossed = run
+        .outcomes
+        .iter()
+        .filter(|o| o.crossings.iter().any(|c| c.plane_x == 20.0))
+        .count() as u64;
+    assert_eq!(f.hit.hits, crossed);
+    assert!(crossed > 150);
+}
+
+#[test]
+fn wilson_interval_covers_at_the_stated_rate() {
+    for &(p, n) in &[(0.1, 100u64), (0.5, 40), (0.02, 500)] {
+        let reps = 4000;
+        let covered = (0..reps)
+            .filter(|&r| {
+                let mut rng = flight_rng(77, r);
+                let k = (0..n).filter(|_| unit_f64(&mut rng) < p).count() as u64;
+                let (lo, hi) = wilson_interval(k, n, Z95);
+                lo <= p && p <= hi
+            })
+            .count() as f64
+            / reps as f64;
+        assert!(
+            (0.925..=0.975).contains(&covered),
+            "p = {p}, n = {n}: coverage {covered}"
+        );
+    }
+}
+
+#[test]
+fn start_inside_a_building_and_bad_targets_are_errors() {
+    let b = Building::kordi(0.0);
+    let inside = RigidState::at_rest(DVec3::new(0.0, 3.0, 0.0), DQuat::IDENTITY);
+    assert!(matches!(
+        Simulation::builder().initial_state(inside).buildings(&[b]).build(),
+        Err(Error::InvalidParameter {
+            name: "initial_state.position",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Facade::new(DVec3::ZERO, 0.0, 1.0, 0.0),
+        Err(Error::InvalidParameter {
+            name: "facade.width",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Facade::new(DVec3::ZERO, 1.0, -1.0, 0.0),
+        Err(Error::InvalidParameter {
+            name: "facade.height",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Facade::new(DVec3::new(f64::NAN, 0.0, 0.0), 1.0, 1.0, 0.0),
+        Err(Error::InvalidParameter {
+            name: "facade.bottom_centre",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn source_building_as_target_catches_panels_falling_back() {
+    // At 90° (wind along the ridge) Kordi et al. saw panels land back on the roof.
+    let mut sc = kordi_scenario(90.0).unwrap();
+    sc.buildings = vec![Building::kordi(90f64.to_radians())];
+    let run = MonteCarlo::builder(sc)
+        .flights(300)
+        .seed(9)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let hits = BuildingHits::from_run(&run, 0);
+    eprintln!(
+        "90°: {} of 300 end on the source building: {:?}",
+        hits.hit.hits,
+        hits.face_counts()
+    );
+    assert_eq!(hits.hit.hits, run.summary.totals().tally.building_contacts);
+}
