@@ -35,7 +35,7 @@ fn constant_velocity_hits_the_wall_at_the_analytic_point_and_time() {
             DVec3::new(-20.0, 3.0, 1.0),
             DVec3::new(10.0, 0.0, 0.0),
             h,
-            &[b.clone()],
+            std::slice::from_ref(&b),
             &[],
         )
         .unwrap();
@@ -82,7 +82,7 @@ fn passing_beside_records_no_hit() {
         DVec3::new(-20.0, 3.0, 5.20),
         DVec3::new(10.0, 0.0, 0.0),
         0.05,
-        &[b.clone()],
+        std::slice::from_ref(&b),
         &[],
     );
     assert_eq!(r, Err(Error::TimeLimit { t_max: 10.0 }));
@@ -106,7 +106,7 @@ fn corner_clip_between_samples_is_caught_and_counts_once() {
     let dir = DVec3::new(1.0, 0.0, -1.0).normalize();
     let inward = DVec3::new(1.0, 0.0, 1.0).normalize() * 0.02;
     let start = corner + inward - dir * 29.0; // the corner lies midway between two samples
-    let imp = coast(start, dir * 40.0, 0.4, &[b.clone()], &[]).unwrap();
+    let imp = coast(start, dir * 40.0, 0.4, std::slice::from_ref(&b), &[]).unwrap();
     assert!(matches!(
         imp.surface(),
         Surface::Building {
