@@ -53,6 +53,7 @@ pub mod simulation;
 pub mod state;
 pub mod stats;
 pub mod stepper;
+pub mod studies;
 pub mod targets;
 pub mod wind;
 pub mod wind_speed;

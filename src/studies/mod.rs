@@ -1,0 +1,18 @@
+//! The paper's workflow as library functions (Sects. 3–4): time-step study, gust-sampling
+//! study, number-of-simulations study, calibration of gust factors (and any other numeric
+//! scenario parameter) against target statistics, and the Lin–Letchford–Holmes speed check.
+//!
+//! Every study takes a [`Scenario`](crate::scenario::Scenario) and a coefficient model, so it
+//! runs on a user's own plate and data, and is deterministic for its seed.
+
+mod calibration;
+mod lin;
+mod sample_size;
+mod sampling;
+mod time_step;
+
+pub use calibration::{calibrate, Calibration, CalibrationResult, GridPoint, Parameter, TargetStats};
+pub use lin::{lin_letchford_holmes, tachikawa_number, SpeedPoint, LLH_C};
+pub use sample_size::{sample_size_study, stabilised_at, SampleSizeRow, SampleSizeStudy};
+pub use sampling::{gust_sampling_study, SamplingResult};
+pub use time_step::{time_step_study, FlightErrors, TimeStepRow};

@@ -1,0 +1,54 @@
+//! Gust-sampling study (Sect. 3.3, Fig. 7).
+
+use crate::aero::CoefficientModel;
+use crate::error::{Error, Result};
+use crate::gust::{GustSpec, PaperScheme, UniformGust};
+use crate::montecarlo::{MonteCarlo, SummaryStats};
+use crate::scenario::Scenario;
+
+/// Landing statistics and points for one sampling scheme.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SamplingResult {
+    /// The scheme.
+    pub scheme: PaperScheme,
+    /// Summary statistics of the run.
+    pub stats: SummaryStats,
+    /// Landing points (x, z), m, in flight order.
+    pub landings: Vec<(f64, f64)>,
+}
+
+/// Monte Carlo runs of `scenario` (whose gust must be [`GustSpec::Uniform`]; its factors are
+/// kept) under each of the paper's five sampling schemes, same seed and time step.
+pub fn gust_sampling_study<C: CoefficientModel + Clone>(
+    scenario: &Scenario,
+    coefficients: &C,
+    flights: u64,
+    seed: u64,
+) -> Result<Vec<SamplingResult>> {
+    let GustSpec::Uniform(base) = &scenario.gust else {
+        return Err(Error::InvalidParameter {
+            name: "scenario.gust",
+            value: f64::NAN,
+            reason: "the gust-sampling study needs uniform gusts",
+        });
+    };
+    PaperScheme::ALL
+        .iter()
+        .map(|&scheme| {
+            let gust = UniformGust::new(base.vertical_max, base.lateral_max, scheme.pattern())?;
+            let run = MonteCarlo::builder(scenario.clone())
+                .gust(GustSpec::Uniform(gust))
+                .coefficients(coefficients.clone())
+                .flights(flights)
+                .seed(seed)
+                .build()?
+                .run()?;
+            Ok(SamplingResult {
+                scheme,
+                stats: run.summary.totals(),
+                landings: run.outcomes.iter().map(|o| (o.landing.x, o.landing.z)).collect(),
+            })
+        })
+        .collect()
+}

@@ -1,0 +1,104 @@
+//! Time-step study (Sect. 3.2, Figs. 5–6).
+
+use crate::aero::CoefficientModel;
+use crate::error::Result;
+use crate::gust::NoGust;
+use crate::impact::Impact;
+use crate::scenario::Scenario;
+use crate::simulation::Simulation;
+use crate::stats::{relative_error, srss};
+
+/// Relative errors (Eq. 21 with the scale floor of PHYSICS.md §8) of one flight against the
+/// reference flight, and their SRSS (Eq. 22).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FlightErrors {
+    /// Flight time.
+    pub time: f64,
+    /// Landing x (scale: the reference landing distance √(x² + z²)).
+    pub x: f64,
+    /// Landing z (same scale).
+    pub z: f64,
+    /// Impact v_x (scale: the reference impact speed).
+    pub u: f64,
+    /// Impact v_y.
+    pub v: f64,
+    /// Impact v_z.
+    pub w: f64,
+    /// SRSS of the six (Eq. 22).
+    pub total: f64,
+}
+
+impl FlightErrors {
+    /// Errors of `flight` against `reference`.
+    pub fn between(flight: &Impact, reference: &Impact) -> Self {
+        let (p, p0) = (flight.position(), reference.position());
+        let (v, v0) = (flight.velocity(), reference.velocity());
+        let dist = p0.x.hypot(p0.z);
+        let speed = reference.speed;
+        let e = [
+            relative_error(flight.time(), reference.time(), reference.time()),
+            relative_error(p.x, p0.x, dist),
+            relative_error(p.z, p0.z, dist),
+            relative_error(v.x, v0.x, speed),
+            relative_error(v.y, v0.y, speed),
+            relative_error(v.z, v0.z, speed),
+        ];
+        Self {
+            time: e[0],
+            x: e[1],
+            z: e[2],
+            u: e[3],
+            v: e[4],
+            w: e[5],
+            total: srss(e),
+        }
+    }
+}
+
+/// One row of the time-step study.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct TimeStepRow {
+    /// Time step h, s.
+    pub time_step: f64,
+    /// Errors against the reference step.
+    pub errors: FlightErrors,
+}
+
+/// Deterministic flights of `scenario` (no gusts, V_H = `wind_speed`) at each of `steps`
+/// against the flight at `reference_step` (the paper: 0.005 … 0.1 s against 0.003 s).
+pub fn time_step_study<C: CoefficientModel>(
+    scenario: &Scenario,
+    coefficients: &C,
+    wind_speed: f64,
+    steps: &[f64],
+    reference_step: f64,
+) -> Result<Vec<TimeStepRow>> {
+    let fly = |h: f64| -> Result<Impact> {
+        Simulation::builder()
+            .plate(scenario.plate)
+            .initial_state(scenario.initial_state)
+            .wind_speed(wind_speed)
+            .flight_wind_ratio(scenario.flight_wind_ratio)
+            .gust(NoGust)
+            .coefficients(coefficients)
+            .environment(scenario.environment)
+            .aero_options(scenario.aero)
+            .time_step(h)
+            .ground_height(scenario.ground_height)
+            .time_limit(scenario.time_limit)
+            .build()?
+            .run_to_impact()
+    };
+    let reference = fly(reference_step)?;
+    steps
+        .iter()
+        .map(|&h| {
+            Ok(TimeStepRow {
+                time_step: h,
+                errors: FlightErrors::between(&fly(h)?, &reference),
+            })
+        })
+        .collect()
+}

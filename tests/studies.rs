@@ -1,0 +1,152 @@
+//! The paper's studies on small configurations.
+
+use windborne::aero::AnalyticPlate;
+use windborne::gust::{GustSpec, UniformGust};
+use windborne::montecarlo::MonteCarlo;
+use windborne::rng::flight_rng;
+use windborne::scenario::kordi_scenario;
+use windborne::studies::*;
+
+#[test]
+fn time_step_error_falls_as_the_step_falls() {
+    let sc = kordi_scenario(0.0).unwrap();
+    let rows = time_step_study(
+        &sc,
+        &AnalyticPlate::default(),
+        56.0,
+        &[0.1, 0.05, 0.02, 0.01, 0.005],
+        0.003,
+    )
+    .unwrap();
+    let totals: Vec<f64> = rows.iter().map(|r| r.errors.total).collect();
+    assert!(totals.windows(2).all(|w| w[0] > w[1]), "{totals:?}");
+    assert!(totals[1] < 0.1, "the paper's criterion at 0.05 s: {}", totals[1]);
+    // v_z = 0 at 0°: the floor keeps the lateral errors finite
+    assert!(rows.iter().all(|r| r.errors.w.is_finite() && r.errors.z.is_finite()));
+}
+
+#[test]
+fn gust_sampling_schemes_differ_and_are_reproducible() {
+    let sc = kordi_scenario(0.0).unwrap();
+    let a = gust_sampling_study(&sc, &AnalyticPlate::default(), 200, 3).unwrap();
+    let b = gust_sampling_study(&sc, &AnalyticPlate::default(), 200, 3).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.len(), 5);
+    assert_ne!(a[0].landings, a[4].landings);
+}
+
+fn with_gusts(dv: f64, dw: f64) -> windborne::scenario::Scenario {
+    let mut sc = kordi_scenario(30.0).unwrap();
+    let GustSpec::Uniform(g) = &sc.gust else { unreachable!() };
+    sc.gust = GustSpec::Uniform(UniformGust::new(dv, dw, g.pattern).unwrap());
+    sc
+}
+
+#[test]
+fn calibration_recovers_known_gust_factors_from_synthetic_targets() {
+    let (dv, dw) = (0.3, 0.6);
+    // targets from the model itself, with a different seed than the calibration
+    let truth = MonteCarlo::builder(with_gusts(dv, dw))
+        .flights(4000)
+        .seed(999)
+        .build()
+        .unwrap()
+        .run_summary()
+        .unwrap()
+        .totals();
+    let cal = Calibration {
+        scenario: with_gusts(0.0, 0.0),
+        coefficients: AnalyticPlate::default(),
+        flights: 1000,
+        seed: 1,
+        parameters: vec![
+            (Parameter::VerticalGust, vec![0.1, 0.2, 0.3, 0.4, 0.5]),
+            (Parameter::LateralGust, vec![0.4, 0.5, 0.6, 0.7, 0.8]),
+        ],
+        targets: TargetStats::from_stats(&truth),
+        refine_halvings: 0,
+    };
+    let r = calibrate(&cal).unwrap();
+    assert_eq!(r.grid.len(), 25);
+    let best = &r.best.values;
+    assert!(
+        (best[0] - dv).abs() <= 0.1 + 1e-12 && (best[1] - dw).abs() <= 0.1 + 1e-12,
+        "recovered {best:?}, error {}",
+        r.best.error
+    );
+}
+
+#[test]
+fn calibration_recovers_a_known_flight_wind_ratio_and_refines() {
+    let mut truth_sc = with_gusts(0.3, 0.6);
+    truth_sc.flight_wind_ratio = 0.8;
+    let truth = MonteCarlo::builder(truth_sc)
+        .flights(4000)
+        .seed(5)
+        .build()
+        .unwrap()
+        .run_summary()
+        .unwrap()
+        .totals();
+    let cal = Calibration {
+        scenario: with_gusts(0.3, 0.6),
+        coefficients: AnalyticPlate::default(),
+        flights: 1000,
+        seed: 2,
+        parameters: vec![(Parameter::FlightWindRatio, vec![0.6, 0.7, 0.8, 0.9, 1.0])],
+        targets: TargetStats::from_stats(&truth),
+        refine_halvings: 2,
+    };
+    let r = calibrate(&cal).unwrap();
+    assert!(
+        (r.best_grid.values[0] - 0.8).abs() <= 0.1 + 1e-12,
+        "{:?}",
+        r.best_grid.values
+    );
+    assert!(r.best.error <= r.best_grid.error);
+    assert!((r.best.values[0] - 0.8).abs() < 0.05, "refined {:?}", r.best.values);
+    assert!(r.evaluations > 5);
+}
+
+#[test]
+fn sample_size_study_needs_fewer_flights_for_a_less_variable_quantity() {
+    // x: normal (light tails); z: lognormal with σ = 1.2 (heavy tails) → its STD settles later.
+    let mut rng = flight_rng(8, 0);
+    let normal = |rng: &mut windborne::rng::FlightRng| -> f64 {
+        rand_distr::Distribution::sample(&rand_distr::StandardNormal, rng)
+    };
+    let landings: Vec<(f64, f64)> = (0..3000)
+        .map(|_| (40.0 + 10.0 * normal(&mut rng), (1.2 * normal(&mut rng)).exp()))
+        .collect();
+    let counts: Vec<usize> = std::iter::once(100).chain((1..=12).map(|k| 250 * k)).collect();
+    let s = sample_size_study(&landings, &counts, 0.05).unwrap();
+    assert_eq!(s.rows.len(), counts.len());
+    assert!(
+        s.stable_at[0] < s.stable_at[2],
+        "x STD stable at {}, z STD at {}",
+        s.stable_at[0],
+        s.stable_at[2]
+    );
+    assert!(sample_size_study(&landings, &[100, 5000], 0.05).is_err());
+}
+
+#[test]
+fn lin_letchford_holmes_points_from_a_run() {
+    let sc = kordi_scenario(0.0).unwrap();
+    let run = MonteCarlo::builder(sc.clone())
+        .flights(50)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let plate = sc.plate;
+    let pts: Vec<SpeedPoint> = run
+        .outcomes
+        .iter()
+        .flat_map(|o| SpeedPoint::of_flight(o, &plate, 1.225, 9.81, 1.0, sc.initial_state.position.x))
+        .collect();
+    assert!(pts.len() >= 100);
+    assert!(pts
+        .iter()
+        .all(|p| p.k_x_star > 0.0 && p.u_over_u > 0.0 && p.u_over_u < 1.6));
+}
