@@ -1,0 +1,77 @@
+//! Gust-factor calibration (Sects. 3.4, 3.6): grid search then compass refinement of
+//! (δ_v,max, δ_w,max) against the wind-tunnel landing statistics of Table 5, per direction.
+//! With `--ratio` the flight-wind ratio r is calibrated too.
+//!
+//! `cargo run --release --example calibrate -- [--direction D] [--flights N] [--ratio] [--out DIR]`
+
+mod support;
+
+use std::path::PathBuf;
+use support::{Args, Chart};
+use windborne::aero::AnalyticPlate;
+use windborne::scenario::{kordi_scenario, wind_tunnel_targets};
+use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args = Args::parse(
+        "calibrate [--direction LIST=0,15,30,45,60] [--flights N=500] [--seed S=2010] [--ratio] [--out DIR]",
+    );
+    let dirs = args.list("direction", &[0.0, 15.0, 30.0, 45.0, 60.0]);
+    let flights: u64 = args.get("flights", 500);
+    let seed: u64 = args.get("seed", 2010);
+    let with_ratio = args.raw("ratio").is_some();
+    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/calibrate"));
+    std::fs::create_dir_all(&out)?;
+    let grid: Vec<f64> = (0..=10).map(|k| 0.1 * k as f64).collect();
+    for dir in dirs {
+        let targets = TargetStats::from(wind_tunnel_targets(dir).ok_or("no wind-tunnel data for this direction")?);
+        let mut parameters = vec![
+            (Parameter::VerticalGust, grid.clone()),
+            (Parameter::LateralGust, grid.clone()),
+        ];
+        if with_ratio {
+            parameters.push((Parameter::FlightWindRatio, vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]));
+        }
+        let cal = Calibration {
+            scenario: kordi_scenario(dir)?,
+            coefficients: AnalyticPlate::default(),
+            flights,
+            seed,
+            parameters,
+            targets,
+            refine_halvings: 3,
+        };
+        let r = calibrate(&cal)?;
+        let s = r.best.stats;
+        println!(
+            "θ_w = {dir:>2}°: best {} = {:?}, SRSS error {:.3} (grid best {:.3}); X_avg {:.1} Z_avg {:.1} X_σ {:.1} Z_σ {:.1}; {} runs of {flights}",
+            r.names.join(", "),
+            r.best.values.iter().map(|v| (v * 1000.0).round() / 1000.0).collect::<Vec<_>>(),
+            r.best.error,
+            r.best_grid.error,
+            s.landing_x.mean,
+            s.landing_z.mean,
+            s.landing_x.std_dev,
+            s.landing_z.std_dev,
+            r.evaluations
+        );
+        // error surface over (δ_v, δ_w) as coloured dots (at the best r when calibrating r)
+        let r_best = r.best_grid.values.get(2).copied();
+        let mut ch = Chart::new(
+            &format!("SRSS error, θ_w = {dir}° (darker = smaller)"),
+            "δ_v,max",
+            "δ_w,max",
+            (-0.05, 1.05),
+            (-0.05, 1.05),
+        );
+        let emax = r.grid.iter().map(|p| p.error).fold(0.0, f64::max);
+        for p in r.grid.iter().filter(|p| p.values.get(2).copied() == r_best) {
+            let shade = (255.0 * (p.error / emax).sqrt()) as u8;
+            ch.scatter(&[(p.values[0], p.values[1])], &format!("rgb({shade},{shade},255)"), 9.0);
+        }
+        ch.scatter(&[(r.best.values[0], r.best.values[1])], "#d62728", 4.0);
+        std::fs::write(out.join(format!("error_surface_{dir}.svg")), ch.finish())?;
+    }
+    println!("plots written to {}", out.display());
+    Ok(())
+}

@@ -1,0 +1,439 @@
+//! Writes VALIDATION.md (and SVG plots in validation/): this model against the wind-tunnel data
+//! of Kordi et al. (2010) for (a) the preset gust factors, (b) gust factors calibrated by this
+//! crate, (c) gust factors and the flight-wind ratio calibrated together; V̄_mag fits with KS
+//! p-values; positions and speeds at x = 20 m and 30 m; the Lin–Letchford–Holmes speed check.
+//!
+//! `cargo run --release --example validate -- [--cal-flights N] [--seed S] [--out FILE]`
+
+mod support;
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use support::{range_of, Args, Chart};
+use windborne::aero::AnalyticPlate;
+use windborne::gust::GustSpec;
+use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
+use windborne::rng::open_unit_f64;
+use windborne::scenario::{kordi_scenario, wind_tunnel_targets, Scenario, PAPER_SIMULATED};
+use windborne::stats::{describe, fit_gumbel, fit_lognormal, ks_bootstrap_p_value, GaussianKde, LogNormal};
+use windborne::studies::{calibrate, lin_letchford_holmes, Calibration, Parameter, SpeedPoint, TargetStats};
+use windborne::wind_speed::Gumbel;
+
+const DIRS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
+const PLANES: [f64; 12] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0];
+
+struct Case {
+    label: &'static str,
+    params: Vec<Vec<f64>>, // per direction: (δv, δw[, r])
+    runs: Vec<MonteCarloRun>,
+}
+
+fn run(sc: &Scenario, seed: u64) -> Result<MonteCarloRun, windborne::Error> {
+    let mut sc = sc.clone();
+    sc.planes = PLANES.to_vec();
+    MonteCarlo::builder(sc).seed(seed).build()?.run()
+}
+
+fn set(sc: &mut Scenario, v: &[f64]) -> windborne::Result<()> {
+    Parameter::VerticalGust.apply(sc, v[0])?;
+    Parameter::LateralGust.apply(sc, v[1])?;
+    if let Some(&r) = v.get(2) {
+        Parameter::FlightWindRatio.apply(sc, r)?;
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args =
+        Args::parse("validate [--cal-flights N=500] [--seed S=2010] [--bootstrap B=500] [--out FILE=VALIDATION.md]");
+    let cal_flights: u64 = args.get("cal-flights", 500);
+    let seed: u64 = args.get("seed", 2010);
+    let boot: usize = args.get("bootstrap", 500);
+    let out = PathBuf::from(args.raw("out").unwrap_or("VALIDATION.md"));
+    let fig_dir = out.parent().unwrap_or(Path::new(".")).join("validation");
+    std::fs::create_dir_all(&fig_dir)?;
+    let started = std::time::Instant::now();
+
+    // (a) presets, (b) gusts calibrated, (c) gusts and r calibrated
+    let mut cases = [
+        Case {
+            label: "(a) preset gust factors (Table 3 midpoints), r = 1",
+            params: vec![],
+            runs: vec![],
+        },
+        Case {
+            label: "(b) gust factors calibrated by this crate, r = 1",
+            params: vec![],
+            runs: vec![],
+        },
+        Case {
+            label: "(c) gust factors and flight-wind ratio r calibrated together",
+            params: vec![],
+            runs: vec![],
+        },
+    ];
+    let gust_grid: Vec<f64> = (0..=10).map(|k| 0.1 * k as f64).collect();
+    let coarse: Vec<f64> = (0..=5).map(|k| 0.2 * k as f64).collect();
+    let r_grid: Vec<f64> = (4..=10).map(|k| 0.1 * k as f64).collect();
+    let mut cal_errors = vec![vec![0.0; 5]; 3];
+    for (d, &dir) in DIRS.iter().enumerate() {
+        let base = kordi_scenario(dir)?;
+        let targets = TargetStats::from(wind_tunnel_targets(dir).expect("tabulated"));
+        let GustSpec::Uniform(g) = &base.gust else {
+            unreachable!()
+        };
+        let preset = vec![g.vertical_max, g.lateral_max];
+        let cal = |params: Vec<(Parameter, Vec<f64>)>| {
+            calibrate(&Calibration {
+                scenario: base.clone(),
+                coefficients: AnalyticPlate::default(),
+                flights: cal_flights,
+                seed,
+                parameters: params,
+                targets,
+                refine_halvings: 3,
+            })
+        };
+        let b = cal(vec![
+            (Parameter::VerticalGust, gust_grid.clone()),
+            (Parameter::LateralGust, gust_grid.clone()),
+        ])?;
+        let c = cal(vec![
+            (Parameter::VerticalGust, coarse.clone()),
+            (Parameter::LateralGust, coarse.clone()),
+            (Parameter::FlightWindRatio, r_grid.clone()),
+        ])?;
+        for (k, v) in [preset, b.best.values.clone(), c.best.values.clone()]
+            .into_iter()
+            .enumerate()
+        {
+            let mut sc = base.clone();
+            set(&mut sc, &v)?;
+            // the validation runs use a seed different from the calibration's
+            let r = run(&sc, seed + 1)?;
+            cal_errors[k][d] = targets.error(&r.summary.totals());
+            cases[k].params.push(v);
+            cases[k].runs.push(r);
+        }
+        eprintln!("θ_w = {dir}° done ({:.0} s)", started.elapsed().as_secs_f64());
+    }
+
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# VALIDATION — windborne against the Kordi et al. (2010) wind tunnel\n"
+    );
+    let _ = writeln!(
+        md,
+        "Generated by `cargo run --release --example validate` (seed {seed}; calibration: {cal_flights} flights per grid point with seed {seed}, \
+         compass refinement with 3 halvings; validation runs: Table 4 counts with seed {}). Physics defaults of PHYSICS.md, analytic plate \
+         coefficients, h = 0.05 s, per-stage uniform gusts. Nothing here was tuned into the physics: only the gust factors and, in case (c), \
+         the flight-wind ratio r were fitted, and every table says which. Plots are in `validation/`. Took {{ELAPSED}} s on the 2-core development machine.\n",
+        seed + 1
+    );
+    let _ = writeln!(
+        md,
+        "## Landing positions (Table 5) and normalised impact speed (Table 6)\n"
+    );
+    for (k, case) in cases.iter().enumerate() {
+        let _ = writeln!(md, "### {}\n", case.label);
+        let _ = writeln!(md, "| θ_w | parameters | N | X_avg model / tunnel | Z_avg | X_σ | Z_σ | ε_Xavg (ours) | ε_Xavg (paper) | SRSS error | V̄_mag avg model / tunnel | V̄_mag σ |");
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        let mut max_err: f64 = 0.0;
+        for (d, &dir) in DIRS.iter().enumerate() {
+            let s = case.runs[d].summary.totals();
+            let t = wind_tunnel_targets(dir).expect("tabulated");
+            let p = PAPER_SIMULATED[d];
+            let tx = t.x_mean.expect("x");
+            let e = (s.landing_x.mean - tx) / tx;
+            max_err = max_err.max(e.abs());
+            let pe = (p.x_mean.expect("x") - tx) / tx;
+            let names = ["δ_v", "δ_w", "r"];
+            let params: Vec<String> = case.params[d]
+                .iter()
+                .zip(names)
+                .map(|(v, n)| format!("{n} = {v:.3}"))
+                .collect();
+            let opt = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.2}"));
+            let _ = writeln!(
+                md,
+                "| {dir}° | {} | {} | {:.1} / {:.0} | {:.1} / {:.0} | {:.1} / {:.0} | {:.1} / {:.0} | {:+.0} % | {:+.0} % | {:.2} | {:.3} / {} | {:.3} / {} |",
+                params.join(", "),
+                s.tally.landed,
+                s.landing_x.mean, tx, s.landing_z.mean, t.z_mean.expect("z"), s.landing_x.std_dev, t.x_std.expect("xs"), s.landing_z.std_dev, t.z_std.expect("zs"),
+                100.0 * e, 100.0 * pe, cal_errors[k][d], s.v_mag.mean, opt(t.v_mag_mean), s.v_mag.std_dev, opt(t.v_mag_std)
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nLargest |relative error of X_avg|: **{:.0} %** (the paper reports about 21 %).\n",
+            100.0 * max_err
+        );
+    }
+
+    // V̄_mag fits for the preset case (Figs. 18, 19)
+    let _ = writeln!(
+        md,
+        "## Distribution of V̄_mag at ground impact (Figs. 18, 19), case (a)\n"
+    );
+    let _ = writeln!(md, "KS one-sample statistic D against the lognormal (MLE on logs) and the Gumbel (moments, Eq. 20) fitted to the same data; the classical p-value is optimistic for fitted parameters (Lilliefors), so the parametric-bootstrap p-value ({boot} refits) is the one to read.\n");
+    let _ = writeln!(
+        md,
+        "| θ_w | N | lognormal μ, σ | D | p | p (bootstrap) | Gumbel u, α | D | p | p (bootstrap) |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+    for (d, &dir) in DIRS.iter().enumerate() {
+        let v: Vec<f64> = cases[0].runs[d].outcomes.iter().map(|o| o.v_mag).collect();
+        let ln = ks_bootstrap_p_value(
+            &v,
+            |x| fit_lognormal(x).ok(),
+            |p: &LogNormal, x| p.cdf(x),
+            |p: &LogNormal, rng| {
+                let z: f64 = rand_distr::Distribution::sample(&rand_distr::StandardNormal, rng);
+                (p.mu + p.sigma * z).exp()
+            },
+            boot,
+            seed,
+        )
+        .expect("fit");
+        let gu = ks_bootstrap_p_value(
+            &v,
+            |x| fit_gumbel(x).ok(),
+            |p: &Gumbel, x| p.cdf(x),
+            |p: &Gumbel, rng| p.quantile(open_unit_f64(rng)),
+            boot,
+            seed,
+        )
+        .expect("fit");
+        let (lf, gf) = (fit_lognormal(&v)?, fit_gumbel(&v)?);
+        let _ = writeln!(
+            md,
+            "| {dir}° | {} | {:.4}, {:.4} | {:.4} | {:.3} | {:.3} | {:.4}, {:.2} | {:.4} | {:.3} | {:.3} |",
+            v.len(),
+            lf.mu,
+            lf.sigma,
+            ln.statistic,
+            ln.p_value,
+            ln.bootstrap_p_value.unwrap_or(f64::NAN),
+            gf.location,
+            gf.alpha,
+            gu.statistic,
+            gu.p_value,
+            gu.bootstrap_p_value.unwrap_or(f64::NAN)
+        );
+        // CDF plot: empirical, lognormal, Gumbel, KDE
+        let mut sorted = v.clone();
+        sorted.sort_by(f64::total_cmp);
+        let n = sorted.len() as f64;
+        let (lo, hi) = range_of(sorted.iter().copied(), 0.05);
+        let xs: Vec<f64> = (0..=200).map(|k| lo + (hi - lo) * k as f64 / 200.0).collect();
+        let kde = GaussianKde::new(&v)?;
+        let mut ch = Chart::new(
+            &format!("CDF of V̄_mag, θ_w = {dir}°"),
+            "V̄_mag",
+            "F",
+            (lo, hi),
+            (0.0, 1.0),
+        );
+        ch.line(
+            &sorted
+                .iter()
+                .enumerate()
+                .map(|(i, &x)| (x, (i + 1) as f64 / n))
+                .collect::<Vec<_>>(),
+            "black",
+            2.0,
+        );
+        ch.line(&xs.iter().map(|&x| (x, lf.cdf(x))).collect::<Vec<_>>(), "#d62728", 1.5);
+        ch.line(&xs.iter().map(|&x| (x, gf.cdf(x))).collect::<Vec<_>>(), "#2ca02c", 1.5);
+        ch.line(&xs.iter().map(|&x| (x, kde.cdf(x))).collect::<Vec<_>>(), "#1f77b4", 1.0);
+        for (k, (c, l)) in [
+            ("black", "model (empirical)"),
+            ("#d62728", "lognormal"),
+            ("#2ca02c", "Gumbel"),
+            ("#1f77b4", "KDE"),
+        ]
+        .iter()
+        .enumerate()
+        {
+            ch.legend(k, c, l);
+        }
+        std::fs::write(fig_dir.join(format!("v_mag_cdf_{dir}.svg")), ch.finish())?;
+    }
+
+    // planes x = 20 m and 30 m (Figs. 14, 16)
+    let _ = writeln!(
+        md,
+        "\n## Vertical positions and speeds at x = 20 m and 30 m (Figs. 14–17), case (a)\n"
+    );
+    let _ = writeln!(md, "The wind tunnel (as described in the paper) saw about 60 of 100 panels reach x = 20 m at 15° and 30°, with heights 3–9 m at 20 m and 0–7 m at 30 m, and V̄ in 0.3–0.75.\n");
+    let _ = writeln!(md, "| θ_w | plane | fraction reaching it | y mean ± σ (range) m | z mean ± σ m | V̄_mag mean ± σ (range) | V̄_x mean |");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+    for (d, &dir) in DIRS.iter().enumerate() {
+        let r = &cases[0].runs[d];
+        for plane in [20.0, 30.0] {
+            let cs: Vec<(f64, f64, f64, f64)> = r
+                .outcomes
+                .iter()
+                .filter_map(|o| {
+                    o.crossings.iter().find(|c| c.plane_x == plane).map(|c| {
+                        (
+                            c.position.y,
+                            c.position.z,
+                            c.velocity.length() / o.wind_speed,
+                            c.velocity.x / o.wind_speed,
+                        )
+                    })
+                })
+                .collect();
+            let f = |k: usize| describe(&cs.iter().map(|c| [c.0, c.1, c.2, c.3][k]).collect::<Vec<_>>());
+            let (y, z, vm, vx) = (f(0), f(1), f(2), f(3));
+            let _ = writeln!(
+                md,
+                "| {dir}° | {plane} m | {:.2} | {:.1} ± {:.1} ({:.1}–{:.1}) | {:.1} ± {:.1} | {:.2} ± {:.2} ({:.2}–{:.2}) | {:.2} |",
+                cs.len() as f64 / r.outcomes.len() as f64, y.mean, y.std_dev, y.min, y.max, z.mean, z.std_dev, vm.mean, vm.std_dev, vm.min, vm.max, vx.mean
+            );
+            let mut ch = Chart::new(
+                &format!("At x = {plane} m, θ_w = {dir}°: V̄ vs height"),
+                "V̄ (|v|/V_H red, v_x/V_H blue)",
+                "y (m)",
+                (0.0, 1.2),
+                (0.0, 14.0),
+            );
+            ch.scatter(
+                &cs.iter().take(800).map(|c| (c.2, c.0)).collect::<Vec<_>>(),
+                "#d62728",
+                1.5,
+            );
+            ch.scatter(
+                &cs.iter().take(800).map(|c| (c.3, c.0)).collect::<Vec<_>>(),
+                "#1f77b4",
+                1.5,
+            );
+            std::fs::write(fig_dir.join(format!("plane_{plane}_{dir}.svg")), ch.finish())?;
+        }
+    }
+
+    // Lin, Letchford & Holmes
+    let _ = writeln!(md, "\n## Independent check: Lin, Letchford and Holmes (2006)\n");
+    let _ = writeln!(md, "Ensemble-mean horizontal plate speed u/U (U = r V_H) against K x* (Tachikawa number K = ρ_a U² A/(2 m g), x* = g x/U², x measured along the wind from the release point), from the crossings of planes x = 5, 10, …, 60 m and the landing points of case (a) and case (c), binned in K x*, beside u/U = 1 − exp(−√(2 C K x*)), C = 0.911.\n");
+    let _ = writeln!(
+        md,
+        "| K x* bin | case (a) mean u/U (n) | case (c) mean u/U (n) | LLH curve |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|");
+    let plate = windborne::plate::Plate::roof_sheathing();
+    let points = |k: usize| -> Vec<SpeedPoint> {
+        cases[k]
+            .runs
+            .iter()
+            .enumerate()
+            .flat_map(|(d, r)| {
+                let ratio = cases[k].params[d].get(2).copied().unwrap_or(1.0);
+                let x0 = kordi_scenario(DIRS[d]).expect("preset").initial_state.position.x;
+                r.outcomes
+                    .iter()
+                    .flat_map(move |o| SpeedPoint::of_flight(o, &plate, 1.225, 9.81, ratio, x0))
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (pa, pc) = (points(0), points(2));
+    let edges: Vec<f64> = vec![0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0];
+    let mut dev = (0.0, 0.0, 0usize);
+    let mut curve_pts = (Vec::new(), Vec::new());
+    for w in edges.windows(2) {
+        let mean_in = |p: &[SpeedPoint]| {
+            let v: Vec<f64> = p
+                .iter()
+                .filter(|q| q.k_x_star >= w[0] && q.k_x_star < w[1])
+                .map(|q| q.u_over_u)
+                .collect();
+            (v.iter().sum::<f64>() / v.len().max(1) as f64, v.len())
+        };
+        let ((ma, na), (mc, nc)) = (mean_in(&pa), mean_in(&pc));
+        let centre = |p: &[SpeedPoint]| {
+            let v: Vec<f64> = p
+                .iter()
+                .filter(|q| q.k_x_star >= w[0] && q.k_x_star < w[1])
+                .map(|q| q.k_x_star)
+                .collect();
+            v.iter().sum::<f64>() / v.len().max(1) as f64
+        };
+        let (ca, cc) = (centre(&pa), centre(&pc));
+        if na > 0 {
+            dev.0 += (ma - lin_letchford_holmes(ca)).powi(2);
+            dev.2 += 1;
+            curve_pts.0.push((ca, ma));
+        }
+        if nc > 0 {
+            dev.1 += (mc - lin_letchford_holmes(cc)).powi(2);
+            curve_pts.1.push((cc, mc));
+        }
+        let _ = writeln!(
+            md,
+            "| {}–{} | {} | {} | {:.3} |",
+            w[0],
+            w[1],
+            if na > 0 {
+                format!("{ma:.3} ({na})")
+            } else {
+                "–".into()
+            },
+            if nc > 0 {
+                format!("{mc:.3} ({nc})")
+            } else {
+                "–".into()
+            },
+            lin_letchford_holmes(0.5 * (w[0] + w[1]))
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nRMS deviation of the binned means from the curve: case (a) {:.3}, case (c) {:.3} (in u/U).\n",
+        (dev.0 / dev.2.max(1) as f64).sqrt(),
+        (dev.1 / curve_pts.1.len().max(1) as f64).sqrt()
+    );
+    let mut ch = Chart::new(
+        "Mean horizontal plate speed vs K x* (Lin, Letchford & Holmes 2006)",
+        "K x*",
+        "u/U",
+        (0.0, 24.0),
+        (0.0, 1.2),
+    );
+    ch.scatter(
+        &pa.iter()
+            .step_by(40)
+            .map(|p| (p.k_x_star, p.u_over_u))
+            .collect::<Vec<_>>(),
+        "#bbbbbb",
+        1.0,
+    );
+    ch.line(
+        &(0..=240)
+            .map(|k| (k as f64 * 0.1, lin_letchford_holmes(k as f64 * 0.1)))
+            .collect::<Vec<_>>(),
+        "black",
+        2.0,
+    );
+    ch.line(&curve_pts.0, "#d62728", 2.0);
+    ch.line(&curve_pts.1, "#1f77b4", 2.0);
+    for (k, (c, l)) in [
+        ("black", "LLH 2006 curve"),
+        ("#d62728", "model, case (a)"),
+        ("#1f77b4", "model, case (c)"),
+        ("#bbbbbb", "individual points (a)"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        ch.legend(k, c, l);
+    }
+    std::fs::write(fig_dir.join("lin_letchford_holmes.svg"), ch.finish())?;
+
+    md.push_str(include_str!("validation_discussion.md"));
+    let md = md.replace("{ELAPSED}", &format!("{:.0}", started.elapsed().as_secs_f64()));
+    std::fs::write(&out, md)?;
+    println!("wrote {} and plots in {}", out.display(), fig_dir.display());
+    Ok(())
+}
