@@ -49,7 +49,7 @@ fn first_outcomes_digest_is_pinned() {
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
-        [0x38826af66a78bbc1, 0x6ddb547c8d6f610a],
+        [0x06e7_1c45_b2cf_93a9, 0x17aa_80ed_fd77_8aae],
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }

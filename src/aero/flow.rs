@@ -13,7 +13,8 @@ pub struct FlowAngles {
     pub speed: f64,
     /// In-plane speed s = √(u_Y² + u_Z²), m/s.
     pub in_plane_speed: f64,
-    /// Angle of attack ε = atan2(|u_X|, s) ∈ [0, π/2], rad (π/2 when s = 0).
+    /// Angle of attack ε = atan2(|u_X|, s) ∈ [0, π/2], rad (π/2 when s = 0), computed as
+    /// atan(|u_X|/s) (cheaper than atan2, equal to it within an ulp or two).
     pub epsilon: f64,
     /// Tilt angle γ = atan2(|u_Z|, |u_Y|) ∈ [0, π/2], rad (0 when s = 0).
     pub gamma: f64,
@@ -45,7 +46,12 @@ impl FlowAngles {
         let s = (u_body.y * u_body.y + u_body.z * u_body.z).sqrt();
         let speed = (u_body.x * u_body.x + s * s).sqrt();
         let (epsilon, gamma, cos_gamma, sin_gamma) = if s > 0.0 {
-            (ux.atan2(s), if tilt { uz.atan2(uy) } else { f64::NAN }, uy / s, uz / s)
+            (
+                (ux / s).atan(),
+                if tilt { uz.atan2(uy) } else { f64::NAN },
+                uy / s,
+                uz / s,
+            )
         } else {
             (FRAC_PI_2, if tilt { 0.0 } else { f64::NAN }, 1.0, 0.0)
         };
