@@ -456,7 +456,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let seg = HermiteSegment::between(&self.state, &next, self.h);
         let ground = self.ground;
         let mut hit: Option<(f64, Option<usize>)> = if next.position.y <= ground && self.state.position.y > ground {
-            first_root(|tau| seg.position(tau).y - ground).map(|t| (t, None))
+            first_root(|tau| seg.component(tau, 1) - ground).map(|t| (t, None))
         } else {
             None
         };
@@ -472,7 +472,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
                 continue;
             }
-            let Some(tau) = first_root(|tau| x_k - seg.position(tau).x) else {
+            let Some(tau) = first_root(|tau| x_k - seg.component(tau, 0)) else {
                 continue;
             };
             if tau > limit {

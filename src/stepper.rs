@@ -77,6 +77,19 @@ impl HermiteSegment {
         self.p0 * h00 + self.v0 * (self.h * h10) + self.p1 * h01 + self.v1 * (self.h * h11)
     }
 
+    /// One component (0 = x, 1 = y, 2 = z) of p(τ), m: the same arithmetic as
+    /// [`position`](Self::position), bit for bit, at a third of the cost (root finding).
+    #[inline]
+    pub fn component(&self, tau: f64, axis: usize) -> f64 {
+        let t2 = tau * tau;
+        let t3 = t2 * tau;
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = t3 - 2.0 * t2 + tau;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = t3 - t2;
+        self.p0[axis] * h00 + self.v0[axis] * (self.h * h10) + self.p1[axis] * h01 + self.v1[axis] * (self.h * h11)
+    }
+
     /// Velocity p'(τ)/h, m/s.
     #[inline]
     pub fn velocity(&self, tau: f64) -> DVec3 {
@@ -120,6 +133,24 @@ pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn component_equals_position_bit_for_bit() {
+        let seg = HermiteSegment {
+            p0: DVec3::new(0.3, 7.1, -2.2),
+            v0: DVec3::new(41.0, -3.3, 0.7),
+            p1: DVec3::new(2.4, 6.9, -2.1),
+            v1: DVec3::new(42.5, -4.1, 0.9),
+            h: 0.05,
+        };
+        for k in 0..=1000 {
+            let tau = k as f64 / 1000.0 + 1e-4 * (k as f64).sin();
+            let p = seg.position(tau);
+            for axis in 0..3 {
+                assert_eq!(seg.component(tau, axis).to_bits(), p[axis].to_bits());
+            }
+        }
+    }
 
     #[test]
     fn hermite_reproduces_a_cubic_and_its_derivative() {
