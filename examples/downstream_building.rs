@@ -13,7 +13,7 @@ use glam::DVec3;
 use std::path::PathBuf;
 use support::{range_of, Args, Chart};
 use windborne::montecarlo::MonteCarlo;
-use windborne::risk::BuildingHits;
+use windborne::risk::TargetHits;
 use windborne::scenario::{kordi_scenario, rotate_y};
 use windborne::targets::{Building, Face};
 
@@ -62,8 +62,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .build()?
             .run()?;
         let t = run.summary.totals().tally;
-        let back = BuildingHits::from_run(&run, 0);
-        let hits = BuildingHits::from_run(&run, 1);
+        let back = TargetHits::building(&run, 0);
+        let hits = TargetHits::building(&run, 1);
         println!(
             "\nθ_w = {dir}°: target house centred at x = {:.2} m (upwind wall {gap} m downstream), {flights} flights",
             target.centre().x

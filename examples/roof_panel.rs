@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use support::{bin_counts, range_of, Args, Chart};
 use windborne::montecarlo::MonteCarlo;
 use windborne::scenario::{kordi_scenario, wind_tunnel_targets, PAPER_SIMULATED};
-use windborne::stats::{fit_lognormal, kolmogorov_p_value, ks_bootstrap_p_value, ks_statistic, LogNormal};
+use windborne::stats::{fit_lognormal, kolmogorov_p_value, ks_lognormal, ks_statistic};
 
 const HELP: &str = "roof_panel: Monte Carlo flights of the Kordi et al. (2010) roof panel
 
@@ -103,18 +103,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         // lognormal fit of V̄_mag with KS (classical and parametric bootstrap)
         let v: Vec<f64> = run.outcomes.iter().map(|o| o.v_mag).collect();
         let fit = fit_lognormal(&v)?;
-        let ks = ks_bootstrap_p_value(
-            &v,
-            |x| fit_lognormal(x).ok(),
-            |p: &LogNormal, x| p.cdf(x),
-            |p: &LogNormal, rng| {
-                let z: f64 = rand_distr::Distribution::sample(&rand_distr::StandardNormal, rng);
-                (p.mu + p.sigma * z).exp()
-            },
-            replicates,
-            seed,
-        )
-        .expect("fit succeeded");
+        let ks = ks_lognormal(&v, replicates, seed)?;
         let _ = writeln!(
             fits,
             "{dir:>5}° | μ = {:>7.4}  σ = {:.4} | D = {:.4} | p = {:.3} | p_boot = {:.3}",

@@ -13,11 +13,9 @@ use support::{range_of, Args, Chart};
 use windborne::aero::AnalyticPlate;
 use windborne::gust::GustSpec;
 use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
-use windborne::rng::open_unit_f64;
 use windborne::scenario::{kordi_scenario, wind_tunnel_targets, Scenario, PAPER_SIMULATED};
-use windborne::stats::{describe, fit_gumbel, fit_lognormal, ks_bootstrap_p_value, GaussianKde, LogNormal};
+use windborne::stats::{describe, fit_gumbel, fit_lognormal, ks_gumbel, ks_lognormal, GaussianKde};
 use windborne::studies::{calibrate, lin_letchford_holmes, Calibration, Parameter, SpeedPoint, TargetStats};
-use windborne::wind_speed::Gumbel;
 
 const DIRS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 const PLANES: [f64; 12] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0];
@@ -184,27 +182,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
     for (d, &dir) in DIRS.iter().enumerate() {
         let v: Vec<f64> = cases[0].runs[d].outcomes.iter().map(|o| o.v_mag).collect();
-        let ln = ks_bootstrap_p_value(
-            &v,
-            |x| fit_lognormal(x).ok(),
-            |p: &LogNormal, x| p.cdf(x),
-            |p: &LogNormal, rng| {
-                let z: f64 = rand_distr::Distribution::sample(&rand_distr::StandardNormal, rng);
-                (p.mu + p.sigma * z).exp()
-            },
-            boot,
-            seed,
-        )
-        .expect("fit");
-        let gu = ks_bootstrap_p_value(
-            &v,
-            |x| fit_gumbel(x).ok(),
-            |p: &Gumbel, x| p.cdf(x),
-            |p: &Gumbel, rng| p.quantile(open_unit_f64(rng)),
-            boot,
-            seed,
-        )
-        .expect("fit");
+        let ln = ks_lognormal(&v, boot, seed)?;
+        let gu = ks_gumbel(&v, boot, seed)?;
         let (lf, gf) = (fit_lognormal(&v)?, fit_gumbel(&v)?);
         let _ = writeln!(
             md,

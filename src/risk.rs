@@ -68,16 +68,25 @@ pub struct Exceedance {
     pub per_flight: f64,
 }
 
-/// Impacts on one building target.
+/// Which target a [`TargetHits`] describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Target {
+    /// Building `i` of the scenario (a flight's contact with it).
+    Building(usize),
+    /// Facade `i` of the scenario (a flight's first inbound pass through it).
+    Facade(usize),
+}
+
+/// Impacts on one target, with the hit probability per flight attempted.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct BuildingHits {
-    /// Index of the building in the scenario.
-    pub building: usize,
+pub struct TargetHits {
+    /// The target.
+    pub target: Target,
     /// Hit probability.
     pub hit: HitProbability,
-    /// Each hit: face, point on the face ([`Building::face_coordinates`](crate::targets::Building::face_coordinates)),
-    /// momentum (kg m/s), kinetic energy (J), incidence angle (rad).
+    /// One entry per hitting flight, in flight order.
     pub impacts: Vec<TargetImpact>,
 }
 
@@ -87,24 +96,26 @@ pub struct BuildingHits {
 pub struct TargetImpact {
     /// Flight index.
     pub index: u64,
-    /// Face hit (for facades: `None`).
+    /// Face hit (buildings only).
     pub face: Option<Face>,
-    /// Point on the surface, m (see the field docs of the producing type).
+    /// Point on the surface, m: for buildings [`Building::face_coordinates`](crate::targets::Building::face_coordinates),
+    /// for facades (lateral offset, height above the bottom edge).
     pub point: (f64, f64),
     /// Momentum magnitude, kg m/s.
     pub momentum: f64,
-    /// Total kinetic energy, J.
+    /// Kinetic energy, J: total (translational + rotational) at a building contact;
+    /// translational ½ m |v|² at a facade pass (the rotation rate at a pass is not recorded).
     pub energy: f64,
     /// Incidence angle, rad.
     pub incidence_angle: f64,
 }
 
-fn exceedance(values: &[f64], flights: u64, levels: &[f64]) -> Vec<Exceedance> {
-    let hits = values.len() as f64;
+fn exceedance(values: impl Iterator<Item = f64> + Clone, flights: u64, levels: &[f64]) -> Vec<Exceedance> {
+    let hits = values.clone().count() as f64;
     levels
         .iter()
         .map(|&level| {
-            let k = values.iter().filter(|&&v| v > level).count() as f64;
+            let k = values.clone().filter(|&v| v > level).count() as f64;
             Exceedance {
                 level,
                 given_hit: if hits > 0.0 { k / hits } else { f64::NAN },
@@ -114,84 +125,43 @@ fn exceedance(values: &[f64], flights: u64, levels: &[f64]) -> Vec<Exceedance> {
         .collect()
 }
 
-impl BuildingHits {
-    /// Collects the impacts on building `building` of `run`.
-    pub fn from_run(run: &MonteCarloRun, building: usize) -> Self {
+impl TargetHits {
+    fn new(target: Target, run: &MonteCarloRun, impacts: Vec<TargetImpact>) -> Self {
         let flights = run.summary.totals().tally.flights;
-        let impacts: Vec<TargetImpact> = run
-            .outcomes
-            .iter()
-            .filter_map(|o| match o.surface {
-                Surface::Building { index, face } if index == building => {
-                    Some(impact_of(o, Some(face), o.surface_point))
-                }
-                _ => None,
-            })
-            .collect();
         Self {
-            building,
+            target,
             hit: HitProbability::new(impacts.len() as u64, flights),
             impacts,
         }
     }
-    /// Momentum exceedance at `levels` (kg m/s).
-    pub fn momentum_exceedance(&self, levels: &[f64]) -> Vec<Exceedance> {
-        let v: Vec<f64> = self.impacts.iter().map(|i| i.momentum).collect();
-        exceedance(&v, self.hit.flights, levels)
-    }
-    /// Energy exceedance at `levels` (J).
-    pub fn energy_exceedance(&self, levels: &[f64]) -> Vec<Exceedance> {
-        let v: Vec<f64> = self.impacts.iter().map(|i| i.energy).collect();
-        exceedance(&v, self.hit.flights, levels)
-    }
-    /// Hits per face.
-    pub fn face_counts(&self) -> Vec<(Face, u64)> {
-        let mut out: Vec<(Face, u64)> = Vec::new();
-        for i in &self.impacts {
-            let f = i.face.expect("building impacts have a face");
-            match out.iter_mut().find(|(g, _)| *g == f) {
-                Some((_, c)) => *c += 1,
-                None => out.push((f, 1)),
-            }
-        }
-        out
-    }
-}
 
-fn impact_of(o: &FlightOutcome, face: Option<Face>, point: (f64, f64)) -> TargetImpact {
-    TargetImpact {
-        index: o.index,
-        face,
-        point,
-        momentum: o.momentum,
-        energy: o.kinetic_energy.total(),
-        incidence_angle: o.incidence_angle,
-    }
-}
-
-/// Inbound passes through one facade (the first inbound pass of each flight counts).
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct FacadeHits {
-    /// Index of the facade in the scenario.
-    pub facade: usize,
-    /// Probability that a flight passes inbound through the facade.
-    pub hit: HitProbability,
-    /// The passes: point = (lateral, height) on the facade; momentum and energy at the pass.
-    pub impacts: Vec<TargetImpact>,
-}
-
-impl FacadeHits {
-    /// Collects the first inbound pass of each flight through facade `facade`.
-    ///
-    /// `mass` is the plate mass (kg) for momentum m|v| and translational energy ½ m |v|² at
-    /// the pass (the rotation rate at a pass is not recorded).
-    pub fn from_run(run: &MonteCarloRun, facade: usize, mass: f64) -> Self {
-        let flights = run.summary.totals().tally.flights;
-        let impacts: Vec<TargetImpact> = run
+    /// Contacts of the flights of `run` with building `building`.
+    pub fn building(run: &MonteCarloRun, building: usize) -> Self {
+        let impacts = run
             .outcomes
             .iter()
-            .filter_map(|o| {
+            .filter_map(|o| match o.surface {
+                Surface::Building { index, face } if index == building => Some(TargetImpact {
+                    index: o.index,
+                    face: Some(face),
+                    point: o.surface_point,
+                    momentum: o.momentum,
+                    energy: o.kinetic_energy.total(),
+                    incidence_angle: o.incidence_angle,
+                }),
+                _ => None,
+            })
+            .collect();
+        Self::new(Target::Building(building), run, impacts)
+    }
+
+    /// The first inbound pass of each flight of `run` through facade `facade`; `mass` is the
+    /// plate mass (kg) for momentum m|v| and translational energy at the pass.
+    pub fn facade(run: &MonteCarloRun, facade: usize, mass: f64) -> Self {
+        let impacts = run
+            .outcomes
+            .iter()
+            .filter_map(|o: &FlightOutcome| {
                 let p = o.facade_passes.iter().find(|p| p.facade == facade && p.inbound)?;
                 let speed = p.velocity.length();
                 Some(TargetImpact {
@@ -204,21 +174,29 @@ impl FacadeHits {
                 })
             })
             .collect();
-        Self {
-            facade,
-            hit: HitProbability::new(impacts.len() as u64, flights),
-            impacts,
-        }
+        Self::new(Target::Facade(facade), run, impacts)
     }
+
     /// Momentum exceedance at `levels` (kg m/s).
     pub fn momentum_exceedance(&self, levels: &[f64]) -> Vec<Exceedance> {
-        let v: Vec<f64> = self.impacts.iter().map(|i| i.momentum).collect();
-        exceedance(&v, self.hit.flights, levels)
+        exceedance(self.impacts.iter().map(|i| i.momentum), self.hit.flights, levels)
     }
-    /// Translational-energy exceedance at `levels` (J).
+
+    /// Energy exceedance at `levels` (J).
     pub fn energy_exceedance(&self, levels: &[f64]) -> Vec<Exceedance> {
-        let v: Vec<f64> = self.impacts.iter().map(|i| i.energy).collect();
-        exceedance(&v, self.hit.flights, levels)
+        exceedance(self.impacts.iter().map(|i| i.energy), self.hit.flights, levels)
+    }
+
+    /// Hits per face (buildings; empty for facades), in order of first appearance.
+    pub fn face_counts(&self) -> Vec<(Face, u64)> {
+        let mut out: Vec<(Face, u64)> = Vec::new();
+        for f in self.impacts.iter().filter_map(|i| i.face) {
+            match out.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, c)) => *c += 1,
+                None => out.push((f, 1)),
+            }
+        }
+        out
     }
 }
 

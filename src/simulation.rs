@@ -35,11 +35,17 @@ pub enum StepEvent {
 /// optional except [`initial_state`](Self::initial_state); [`build`](Self::build) validates.
 #[derive(Debug, Clone)]
 pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
+    settings: Settings,
+    gust: G,
+    coefficients: C,
+}
+
+/// The builder's inputs that do not depend on its type parameters.
+#[derive(Debug, Clone)]
+struct Settings {
     plate: Plate,
     initial: Option<RigidState>,
     wind: MeanWind,
-    gust: G,
-    coefficients: C,
     environment: Environment,
     aero: AeroOptions,
     time_step: f64,
@@ -54,20 +60,22 @@ pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
 impl Default for SimulationBuilder {
     fn default() -> Self {
         Self {
-            plate: Plate::roof_sheathing(),
-            initial: None,
-            wind: MeanWind::new(0.0),
+            settings: Settings {
+                plate: Plate::roof_sheathing(),
+                initial: None,
+                wind: MeanWind::new(0.0),
+                environment: Environment::default(),
+                aero: AeroOptions::default(),
+                time_step: DEFAULT_TIME_STEP,
+                ground_height: 0.0,
+                time_limit: DEFAULT_TIME_LIMIT,
+                planes: Vec::new(),
+                buildings: Vec::new(),
+                facades: Vec::new(),
+                rng: flight_rng(0, 0),
+            },
             gust: NoGust,
             coefficients: AnalyticPlate::default(),
-            environment: Environment::default(),
-            aero: AeroOptions::default(),
-            time_step: DEFAULT_TIME_STEP,
-            ground_height: 0.0,
-            time_limit: DEFAULT_TIME_LIMIT,
-            planes: Vec::new(),
-            buildings: Vec::new(),
-            facades: Vec::new(),
-            rng: flight_rng(0, 0),
         }
     }
 }
@@ -75,154 +83,135 @@ impl Default for SimulationBuilder {
 impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     /// The plate (default [`Plate::roof_sheathing`]).
     pub fn plate(mut self, plate: Plate) -> Self {
-        self.plate = plate;
+        self.settings.plate = plate;
         self
     }
     /// Initial state (required). Must be finite and above the ground.
     pub fn initial_state(mut self, state: RigidState) -> Self {
-        self.initial = Some(state);
+        self.settings.initial = Some(state);
         self
     }
     /// V_H, the reference wind speed, m/s (default 0: still air). The mean wind is r V_H.
     pub fn wind_speed(mut self, v_h: f64) -> Self {
-        self.wind.reference_speed = v_h;
+        self.settings.wind.reference_speed = v_h;
         self
     }
     /// Flight-wind ratio r = U_x / V_H (default 1).
     pub fn flight_wind_ratio(mut self, r: f64) -> Self {
-        self.wind.flight_wind_ratio = r;
+        self.settings.wind.flight_wind_ratio = r;
         self
     }
     /// Mean wind (V_H and r together).
     pub fn mean_wind(mut self, wind: MeanWind) -> Self {
-        self.wind = wind;
+        self.settings.wind = wind;
         self
     }
     /// Gust model (default [`NoGust`]).
     pub fn gust<G2: GustModel>(self, gust: G2) -> SimulationBuilder<G2, C> {
         SimulationBuilder {
-            plate: self.plate,
-            initial: self.initial,
-            wind: self.wind,
+            settings: self.settings,
             gust,
             coefficients: self.coefficients,
-            environment: self.environment,
-            aero: self.aero,
-            time_step: self.time_step,
-            ground_height: self.ground_height,
-            time_limit: self.time_limit,
-            planes: self.planes,
-            buildings: self.buildings,
-            facades: self.facades,
-            rng: self.rng,
         }
     }
     /// Coefficient model (default [`AnalyticPlate`]).
     pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> SimulationBuilder<G, C2> {
         SimulationBuilder {
-            plate: self.plate,
-            initial: self.initial,
-            wind: self.wind,
+            settings: self.settings,
             gust: self.gust,
             coefficients,
-            environment: self.environment,
-            aero: self.aero,
-            time_step: self.time_step,
-            ground_height: self.ground_height,
-            time_limit: self.time_limit,
-            planes: self.planes,
-            buildings: self.buildings,
-            facades: self.facades,
-            rng: self.rng,
         }
     }
     /// Air density and gravity (default [`Environment::default`]).
     pub fn environment(mut self, environment: Environment) -> Self {
-        self.environment = environment;
+        self.settings.environment = environment;
         self
     }
     /// Aerodynamic model switches (default: all on).
     pub fn aero_options(mut self, aero: AeroOptions) -> Self {
-        self.aero = aero;
+        self.settings.aero = aero;
         self
     }
     /// RK4 step h, s (default 0.05).
     pub fn time_step(mut self, h: f64) -> Self {
-        self.time_step = h;
+        self.settings.time_step = h;
         self
     }
     /// Ground height y_g, m (default 0).
     pub fn ground_height(mut self, y_g: f64) -> Self {
-        self.ground_height = y_g;
+        self.settings.ground_height = y_g;
         self
     }
     /// Simulated-time limit t_max, s (default 60).
     pub fn time_limit(mut self, t_max: f64) -> Self {
-        self.time_limit = t_max;
+        self.settings.time_limit = t_max;
         self
     }
     /// Vertical recording planes x = X_k, m (default none; the paper uses 20 and 30).
     pub fn record_planes(mut self, planes: &[f64]) -> Self {
-        self.planes = planes.to_vec();
+        self.settings.planes = planes.to_vec();
         self
     }
     /// Solid building targets: the flight ends at the first contact of the centroid with any
     /// of them or with the ground (default none). The start must be outside all of them.
     pub fn buildings(mut self, buildings: &[Building]) -> Self {
-        self.buildings = buildings.to_vec();
+        self.settings.buildings = buildings.to_vec();
         self
     }
     /// Facades that record every pass of the centroid without ending the flight (default none).
     pub fn facades(mut self, facades: &[Facade]) -> Self {
-        self.facades = facades.to_vec();
+        self.settings.facades = facades.to_vec();
         self
     }
     /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
     /// models draw from it.
     pub fn seed(mut self, seed: u64) -> Self {
-        self.rng = flight_rng(seed, 0);
+        self.settings.rng = flight_rng(seed, 0);
         self
     }
     /// Uses this RNG for the flight.
     pub fn rng(mut self, rng: FlightRng) -> Self {
-        self.rng = rng;
+        self.settings.rng = rng;
         self
     }
 
     /// Validates every input and builds the simulation at t = 0.
     pub fn build(self) -> Result<Simulation<G, C>> {
-        let initial = self.initial.ok_or(Error::Missing { name: "initial_state" })?;
-        self.environment.validate()?;
-        self.aero.validate()?;
-        self.wind.validate()?;
-        self.gust.validate()?;
-        positive("time_step", self.time_step)?;
-        positive("time_limit", self.time_limit)?;
-        finite("ground_height", self.ground_height)?;
-        for &x in &self.planes {
+        let Self {
+            settings: st,
+            gust,
+            coefficients,
+        } = self;
+        let initial = st.initial.ok_or(Error::Missing { name: "initial_state" })?;
+        st.environment.validate()?;
+        st.aero.validate()?;
+        st.wind.validate()?;
+        gust.validate()?;
+        positive("time_step", st.time_step)?;
+        positive("time_limit", st.time_limit)?;
+        finite("ground_height", st.ground_height)?;
+        for &x in &st.planes {
             finite("record_planes", x)?;
         }
-        // The plate is valid by construction (private fields) unless deserialised.
-        Plate::new(self.plate.l_x(), self.plate.l_y(), self.plate.l_z(), self.plate.mass())?;
-        let n = self.planes.len();
+        let n = st.planes.len();
         let mut sim = Simulation {
-            model: FlightModel::new(self.plate, self.environment, self.aero, self.coefficients),
-            gust: self.gust,
-            wind: self.wind,
-            rng: self.rng,
-            h: self.time_step,
-            ground: self.ground_height,
-            t_max: self.time_limit,
-            planes: self.planes,
+            model: FlightModel::new(st.plate, st.environment, st.aero, coefficients),
+            gust,
+            wind: st.wind,
+            rng: st.rng,
+            h: st.time_step,
+            ground: st.ground_height,
+            t_max: st.time_limit,
+            planes: st.planes,
             crossings: vec![None; n],
-            passes: Vec::with_capacity(PASS_CAPACITY * self.facades.len()),
-            buildings: self.buildings,
-            facades: self.facades,
+            passes: Vec::with_capacity(PASS_CAPACITY * st.facades.len()),
+            buildings: st.buildings,
+            facades: st.facades,
             state: initial,
             step_index: 0,
             contact: None,
         };
-        sim.restart_with(initial, self.wind, None)?;
+        sim.restart_with(initial, st.wind, None)?;
         Ok(sim)
     }
 }

@@ -194,32 +194,19 @@ fn stepping_after_impact_is_an_error() {
 }
 
 #[test]
-fn bad_gusts() {
-    assert!(matches!(
-        StagePattern::new([false; 4], 1),
-        Err(Error::InvalidParameter {
-            name: "gust.pattern.mask",
-            ..
-        })
-    ));
-    assert!(matches!(
-        StagePattern::new([true; 4], 0),
-        Err(Error::InvalidParameter {
-            name: "gust.pattern.period",
-            ..
-        })
-    ));
-    assert!(matches!(
-        UniformGust::new(-0.2, 0.1, StagePattern::default()),
-        Err(Error::InvalidParameter {
-            name: "gust.vertical_max",
-            ..
-        })
-    ));
+fn bad_ou_gusts() {
+    // (uniform-gust and pattern errors are tested beside their code in src/gust/uniform.rs)
     assert!(matches!(
         OuGust::vertical_lateral(0.1, 0.1, 0.0),
         Err(Error::InvalidParameter {
             name: "gust.time_scale",
+            ..
+        })
+    ));
+    assert!(matches!(
+        OuGust::vertical_lateral(-0.1, 0.1, 1.0),
+        Err(Error::InvalidParameter {
+            name: "gust.intensity",
             ..
         })
     ));

@@ -234,3 +234,26 @@ fn mc_range_error() -> bool {
         Err(Error::InvalidParameter { name: "range.end", .. })
     )
 }
+
+#[cfg(feature = "serde")]
+#[test]
+fn scenarios_outcomes_and_summaries_round_trip_through_json() {
+    let mut sc = kordi_scenario(30.0).unwrap();
+    sc.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
+    let json = serde_json::to_string(&sc).unwrap();
+    let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, sc);
+    // deserialisation validates: a negative plate mass is refused
+    let bad = json.replace("\"mass\":21.9456", "\"mass\":-1.0");
+    assert_ne!(bad, json);
+    assert!(serde_json::from_str::<windborne::scenario::Scenario>(&bad).is_err());
+    let run = MonteCarlo::builder(back)
+        .flights(40)
+        .seed(3)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let again: MonteCarloRun = serde_json::from_str(&serde_json::to_string(&run).unwrap()).unwrap();
+    assert!(again == run, "outcomes changed in a JSON round trip");
+}

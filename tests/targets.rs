@@ -3,7 +3,7 @@
 use glam::{DQuat, DVec3};
 use windborne::montecarlo::MonteCarlo;
 use windborne::prelude::*;
-use windborne::risk::{wilson_interval, BuildingHits, FacadeHits, Z95};
+use windborne::risk::{wilson_interval, TargetHits, Z95};
 use windborne::rng::{flight_rng, unit_f64};
 use windborne::scenario::kordi_scenario;
 use windborne::targets::{Building, Facade, Face};
@@ -182,7 +182,7 @@ fn wide_wall_is_always_hit_far_wall_never() {
         .unwrap()
         .run()
         .unwrap();
-    let hits = BuildingHits::from_run(&run, 0);
+    let hits = TargetHits::building(&run, 0);
     assert_eq!(hits.hit.hits, 300);
     assert_eq!(hits.hit.probability, 1.0);
     assert_eq!(run.summary.totals().tally.building_contacts, 300);
@@ -198,7 +198,7 @@ fn wide_wall_is_always_hit_far_wall_never() {
         .unwrap()
         .run()
         .unwrap();
-    assert_eq!(BuildingHits::from_run(&run, 0).hit.hits, 0);
+    assert_eq!(TargetHits::building(&run, 0).hit.hits, 0);
 }
 
 #[test]
@@ -212,7 +212,7 @@ fn facade_probabilities_from_a_run() {
         .unwrap()
         .run()
         .unwrap();
-    let f = FacadeHits::from_run(&run, 0, Plate::roof_sheathing().mass());
+    let f = TargetHits::facade(&run, 0, Plate::roof_sheathing().mass());
     // the unbounded plane x = 20 is crossed exactly when the x = 20 m recording plane is
     let crossed = run
         .outcomes
@@ -289,7 +289,7 @@ fn source_building_as_target_catches_panels_falling_back() {
         .unwrap()
         .run()
         .unwrap();
-    let hits = BuildingHits::from_run(&run, 0);
+    let hits = TargetHits::building(&run, 0);
     eprintln!(
         "90°: {} of 300 end on the source building: {:?}",
         hits.hit.hits,

@@ -28,38 +28,23 @@ pub trait CoefficientModel: Send + Sync {
     }
 }
 
-impl<T: CoefficientModel + ?Sized> CoefficientModel for &T {
-    #[inline]
-    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
-        (**self).coefficients(epsilon, gamma, aspect_ratio)
-    }
-    #[inline]
-    fn uses_tilt(&self) -> bool {
-        (**self).uses_tilt()
-    }
+/// Forwards the trait through references and smart pointers.
+macro_rules! forward_coefficient_model {
+    ($($ty:ty),*) => {$(
+        impl<T: CoefficientModel + ?Sized> CoefficientModel for $ty {
+            #[inline]
+            fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+                (**self).coefficients(epsilon, gamma, aspect_ratio)
+            }
+            #[inline]
+            fn uses_tilt(&self) -> bool {
+                (**self).uses_tilt()
+            }
+        }
+    )*};
 }
 
-impl<T: CoefficientModel + ?Sized> CoefficientModel for std::sync::Arc<T> {
-    #[inline]
-    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
-        (**self).coefficients(epsilon, gamma, aspect_ratio)
-    }
-    #[inline]
-    fn uses_tilt(&self) -> bool {
-        (**self).uses_tilt()
-    }
-}
-
-impl<T: CoefficientModel + ?Sized> CoefficientModel for Box<T> {
-    #[inline]
-    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
-        (**self).coefficients(epsilon, gamma, aspect_ratio)
-    }
-    #[inline]
-    fn uses_tilt(&self) -> bool {
-        (**self).uses_tilt()
-    }
-}
+forward_coefficient_model!(&T, std::sync::Arc<T>, Box<T>);
 
 /// Finite-wing lift slope C_Lα = 2π / (1 + 2/AR), per radian.
 #[inline]

@@ -204,6 +204,45 @@ mod tests {
     }
 
     #[test]
+    fn normal_force_by_hand_in_all_eight_sign_cases() {
+        // |u| = (3, 4, 4√3): ε = atan(3/8), γ = 60°, b = 1 + √3/2, AR = b²/2, q = ½ ρ 73 · 2;
+        // C_N by the tanh formula written out here, ω = 0 so ΔC_N = 0 and no damping.
+        let p = plate();
+        let env = Environment::default();
+        let eps = (3.0f64 / 8.0).atan();
+        let b = 1.0 + 3f64.sqrt() / 2.0;
+        let ar = b * b / 2.0;
+        let k = 2.0 * std::f64::consts::PI / (1.0 + 2.0 / ar) / 1.17;
+        let cn = 1.17 * (k * eps).tanh() / (k * std::f64::consts::FRAC_PI_2).tanh();
+        let q = 0.5 * 1.225 * 73.0 * 2.0;
+        let h = 0.25 * (1.0 - 2.0 * eps / std::f64::consts::PI);
+        for sx in [1.0, -1.0] {
+            for sy in [1.0, -1.0] {
+                for sz in [1.0, -1.0] {
+                    let u = DVec3::new(3.0 * sx, 4.0 * sy, 4.0 * 3f64.sqrt() * sz);
+                    let l = body_loads(
+                        &p,
+                        &env,
+                        &AeroOptions::default(),
+                        &AnalyticPlate::default(),
+                        u,
+                        DVec3::ZERO,
+                    );
+                    assert_relative_eq!(l.normal_force, -sx * cn * q, max_relative = 1e-12);
+                    // M_E = (0, r_Z F_X, −r_Y F_X), r = h c (u_Y, u_Z)/s, c = 2/b, s = 8
+                    let (ry, rz) = (
+                        h * (2.0 / b) * 4.0 * sy / 8.0,
+                        h * (2.0 / b) * 4.0 * 3f64.sqrt() * sz / 8.0,
+                    );
+                    assert_relative_eq!(l.moment.y, rz * l.normal_force, max_relative = 1e-12);
+                    assert_relative_eq!(l.moment.z, -ry * l.normal_force, max_relative = 1e-12);
+                    assert_eq!(l.moment.x, 0.0);
+                }
+            }
+        }
+    }
+
+    #[test]
     fn cp_moment_is_r_cross_f() {
         let p = plate();
         let env = Environment::default();

@@ -59,6 +59,23 @@ impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
     }
 }
 
+impl<C, W> MonteCarlo<C, W> {
+    /// The same configuration with the coefficient model and V_H sampler replaced by `f`.
+    fn map_parts<C2, W2>(self, f: impl FnOnce(C, W) -> (C2, W2)) -> MonteCarlo<C2, W2> {
+        let (coefficients, wind_speed) = f(self.coefficients, self.wind_speed);
+        MonteCarlo {
+            scenario: self.scenario,
+            flights: self.flights,
+            seed: self.seed,
+            coefficients,
+            wind_speed,
+            chunk_size: self.chunk_size,
+            threads: self.threads,
+            progress: self.progress,
+        }
+    }
+}
+
 /// Builder for [`MonteCarlo`].
 pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
     inner: MonteCarlo<C, W>,
@@ -132,34 +149,14 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
     }
     /// Coefficient model shared by all flights.
     pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W> {
-        let m = self.inner;
         MonteCarloBuilder {
-            inner: MonteCarlo {
-                scenario: m.scenario,
-                flights: m.flights,
-                seed: m.seed,
-                coefficients,
-                wind_speed: m.wind_speed,
-                chunk_size: m.chunk_size,
-                threads: m.threads,
-                progress: m.progress,
-            },
+            inner: self.inner.map_parts(|_, w| (coefficients, w)),
         }
     }
     /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
     pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2> {
-        let m = self.inner;
         MonteCarloBuilder {
-            inner: MonteCarlo {
-                scenario: m.scenario,
-                flights: m.flights,
-                seed: m.seed,
-                coefficients: m.coefficients,
-                wind_speed: sampler,
-                chunk_size: m.chunk_size,
-                threads: m.threads,
-                progress: m.progress,
-            },
+            inner: self.inner.map_parts(|c, _| (c, sampler)),
         }
     }
     /// V_H from any `rand` distribution of f64.
@@ -231,6 +228,50 @@ impl MonteCarloRun {
     }
 }
 
+/// Something that can be added to a chunk summary.
+trait Summarised {
+    fn push_to(&self, c: &mut ChunkSummary);
+}
+
+impl Summarised for Record {
+    #[inline]
+    fn push_to(&self, c: &mut ChunkSummary) {
+        match *self {
+            Record::Landed { wind_speed, contact } => {
+                let (p, v) = (contact.position, contact.velocity);
+                c.push_landed(
+                    contact.surface != Surface::Ground,
+                    wind_speed,
+                    contact.time,
+                    p.x,
+                    p.z,
+                    v.length(),
+                    v.x,
+                )
+            }
+            Record::Failed(k) => c.push_failed(k),
+        }
+    }
+}
+
+impl Summarised for std::result::Result<FlightOutcome, FlightFailure> {
+    #[inline]
+    fn push_to(&self, c: &mut ChunkSummary) {
+        match self {
+            Ok(o) => c.push_landed(
+                o.surface != Surface::Ground,
+                o.wind_speed,
+                o.flight_time,
+                o.landing.x,
+                o.landing.z,
+                o.impact_velocity.length(),
+                o.impact_velocity.x,
+            ),
+            Err(f) => c.push_failed(f.kind),
+        }
+    }
+}
+
 /// Compact per-flight record used for summaries (no allocation).
 #[derive(Debug, Clone, Copy)]
 enum Record {
@@ -271,24 +312,29 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             .build()
     }
 
-    /// Flies flight `index` on `sim` and leaves the result in it.
+    /// Flies flight `index` on `sim` and leaves the result in it: (V_H, contact), or the
+    /// failure with the sampled V_H.
     #[inline]
-    fn fly(&self, sim: &mut Simulation<GustSpec, &C>, index: u64) -> std::result::Result<(f64, Contact), FailureKind> {
+    fn fly(
+        &self,
+        sim: &mut Simulation<GustSpec, &C>,
+        index: u64,
+    ) -> std::result::Result<(f64, Contact), (FailureKind, f64)> {
         let mut rng = flight_rng(self.seed, index);
         let v_h = self.wind_speed.sample_speed(&mut rng);
         if !(v_h.is_finite() && v_h > 0.0) {
-            return Err(FailureKind::InvalidWindSpeed);
+            return Err((FailureKind::InvalidWindSpeed, v_h));
         }
         let wind = MeanWind {
             reference_speed: v_h,
             flight_wind_ratio: self.scenario.flight_wind_ratio,
         };
         sim.restart(self.scenario.initial_state, wind, rng)
-            .map_err(|_| FailureKind::InvalidWindSpeed)?;
+            .map_err(|_| (FailureKind::InvalidWindSpeed, v_h))?;
         match sim.run_to_contact() {
             Ok(c) => Ok((v_h, c)),
-            Err(Error::TimeLimit { .. }) => Err(FailureKind::TimeLimit),
-            Err(_) => Err(FailureKind::NonFinite),
+            Err(Error::TimeLimit { .. }) => Err((FailureKind::TimeLimit, v_h)),
+            Err(_) => Err((FailureKind::NonFinite, v_h)),
         }
     }
 
@@ -390,20 +436,41 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         Ok(())
     }
 
-    /// Folds records `first..` (given in index order) into chunk summaries.
-    fn fold_into<T>(&self, summary: &mut Summary, first: u64, items: &[T], push: impl Fn(&mut ChunkSummary, &T)) {
-        let mut current: Option<ChunkSummary> = None;
-        for (k, item) in items.iter().enumerate() {
-            let i = first + k as u64;
-            if current.is_some() && i.is_multiple_of(self.chunk_size) {
-                summary.push_chunk(current.take().expect("some"));
+    /// Flies every flight of `range` in batches (in parallel where enabled), turning each
+    /// into a `T` with `produce`, folds them into `summary` in index order, hands each batch
+    /// to `consume`, and reports progress.
+    fn drive<T: Send + Summarised>(
+        &self,
+        range: Range<u64>,
+        summary: &mut Summary,
+        produce: impl Fn(&mut Simulation<GustSpec, &C>, u64) -> T + Sync,
+        mut consume: impl FnMut(&mut Vec<T>) + Send,
+    ) -> Result<()> {
+        self.check_range(&range)?;
+        self.in_pool(|| {
+            let total = range.end - range.start;
+            let mut buf: Vec<T> = Vec::with_capacity(BATCH as usize + self.chunk_size as usize);
+            let mut done = 0;
+            for batch in self.batches(range.clone()) {
+                let first = batch.start;
+                done += batch.end - batch.start;
+                self.fill(batch, &mut buf, &produce)?;
+                let mut current: Option<ChunkSummary> = None;
+                for (k, item) in buf.iter().enumerate() {
+                    let i = first + k as u64;
+                    if current.is_some() && i.is_multiple_of(self.chunk_size) {
+                        summary.push_chunk(current.take().expect("some"));
+                    }
+                    item.push_to(current.get_or_insert_with(|| ChunkSummary::new(i)));
+                }
+                if let Some(c) = current {
+                    summary.push_chunk(c);
+                }
+                consume(&mut buf);
+                self.report(done, total);
             }
-            let c = current.get_or_insert_with(|| ChunkSummary::new(i));
-            push(c, item);
-        }
-        if let Some(c) = current {
-            summary.push_chunk(c);
-        }
+            Ok(())
+        })?
     }
 
     /// Summary of all flights without storing them (memory independent of the flight count
@@ -416,31 +483,17 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// `flights()` are valid flights of the same population). Shards merge with
     /// [`Summary::merge`].
     pub fn run_range(&self, range: Range<u64>) -> Result<Summary> {
-        self.check_range(&range)?;
-        self.in_pool(|| {
-            let total = range.end - range.start;
-            let mut summary = Summary::new(self.chunk_size);
-            let mut buf: Vec<Record> = Vec::with_capacity(BATCH as usize + self.chunk_size as usize);
-            let mut done = 0;
-            for batch in self.batches(range.clone()) {
-                let first = batch.start;
-                done += batch.end - batch.start;
-                self.fill(batch, &mut buf, |sim, i| match self.fly(sim, i) {
-                    Ok((wind_speed, contact)) => Record::Landed { wind_speed, contact },
-                    Err(k) => Record::Failed(k),
-                })?;
-                self.fold_into(&mut summary, first, &buf, |c, r| match *r {
-                    Record::Landed { wind_speed, contact } => {
-                        let (p, v) = (contact.position, contact.velocity);
-                        let on_building = contact.surface != Surface::Ground;
-                        c.push_landed(on_building, wind_speed, contact.time, p.x, p.z, v.length(), v.x)
-                    }
-                    Record::Failed(k) => c.push_failed(k),
-                });
-                self.report(done, total);
-            }
-            Ok(summary)
-        })?
+        let mut summary = Summary::new(self.chunk_size);
+        self.drive(
+            range,
+            &mut summary,
+            |sim, i| match self.fly(sim, i) {
+                Ok((wind_speed, contact)) => Record::Landed { wind_speed, contact },
+                Err((kind, _)) => Record::Failed(kind),
+            },
+            |_| {},
+        )?;
+        Ok(summary)
     }
 
     /// Every flight with its full outcome, in index order, plus the summary.
@@ -450,51 +503,33 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
 
     /// Full outcomes of the shard `range`.
     pub fn run_outcomes(&self, range: Range<u64>) -> Result<MonteCarloRun> {
-        self.check_range(&range)?;
-        self.in_pool(|| {
-            let total = range.end - range.start;
-            let mut run = MonteCarloRun {
-                outcomes: Vec::new(),
-                failures: Vec::new(),
-                summary: Summary::new(self.chunk_size),
-            };
-            let mut buf = Vec::new();
-            let mut done = 0;
-            for batch in self.batches(range.clone()) {
-                let first = batch.start;
-                done += batch.end - batch.start;
-                self.fill(batch, &mut buf, |sim, i| {
-                    let mut rng = flight_rng(self.seed, i);
-                    let v_h = self.wind_speed.sample_speed(&mut rng);
-                    self.fly(sim, i)
-                        .map(|(v, c)| self.outcome(sim, i, v, c))
-                        .map_err(|kind| FlightFailure {
-                            index: i,
-                            kind,
-                            wind_speed: v_h,
-                        })
-                })?;
-                self.fold_into(&mut run.summary, first, &buf, |c, r| match r {
-                    Ok(o) => c.push_landed(
-                        o.surface != Surface::Ground,
-                        o.wind_speed,
-                        o.flight_time,
-                        o.landing.x,
-                        o.landing.z,
-                        o.impact_velocity.length(),
-                        o.impact_velocity.x,
-                    ),
-                    Err(f) => c.push_failed(f.kind),
-                });
+        let mut summary = Summary::new(self.chunk_size);
+        let (mut outcomes, mut failures) = (Vec::new(), Vec::new());
+        self.drive(
+            range,
+            &mut summary,
+            |sim, i| {
+                self.fly(sim, i)
+                    .map(|(v, c)| self.outcome(sim, i, v, c))
+                    .map_err(|(kind, wind_speed)| FlightFailure {
+                        index: i,
+                        kind,
+                        wind_speed,
+                    })
+            },
+            |buf| {
                 for r in buf.drain(..) {
                     match r {
-                        Ok(o) => run.outcomes.push(o),
-                        Err(f) => run.failures.push(f),
+                        Ok(o) => outcomes.push(o),
+                        Err(f) => failures.push(f),
                     }
                 }
-                self.report(done, total);
-            }
-            Ok(run)
-        })?
+            },
+        )?;
+        Ok(MonteCarloRun {
+            outcomes,
+            failures,
+            summary,
+        })
     }
 }

@@ -80,6 +80,42 @@ pub fn ks_bootstrap_p_value<P: Copy>(
     })
 }
 
+/// KS test of `sample` against the lognormal fitted to it by MLE, with the parametric-bootstrap
+/// p-value from `replicates` refits (seeded by `seed`).
+pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
+    use super::fit::{fit_lognormal, LogNormal};
+    fit_lognormal(sample)?;
+    Ok(ks_bootstrap_p_value(
+        sample,
+        |x| fit_lognormal(x).ok(),
+        |p: &LogNormal, x| p.cdf(x),
+        |p: &LogNormal, rng| {
+            let z: f64 = rand_distr::Distribution::sample(&rand_distr::StandardNormal, rng);
+            (p.mu + p.sigma * z).exp()
+        },
+        replicates,
+        seed,
+    )
+    .expect("the fit succeeded on the sample"))
+}
+
+/// KS test of `sample` against the Gumbel fitted to it by moments (Eq. 20), with the
+/// parametric-bootstrap p-value from `replicates` refits (seeded by `seed`).
+pub fn ks_gumbel(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
+    use super::fit::fit_gumbel;
+    use crate::wind_speed::Gumbel;
+    fit_gumbel(sample)?;
+    Ok(ks_bootstrap_p_value(
+        sample,
+        |x| fit_gumbel(x).ok(),
+        |p: &Gumbel, x| p.cdf(x),
+        |p: &Gumbel, rng| p.quantile(crate::rng::open_unit_f64(rng)),
+        replicates,
+        seed,
+    )
+    .expect("the fit succeeded on the sample"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -89,6 +125,28 @@ mod tests {
         // sample 0.1, 0.5, 0.9 against U(0,1): D = max(1/3−0.1, 0.5−1/3, 2/3−0.5, ... 1−0.9, 0.9−2/3) = 0.2333
         let d = ks_statistic(&[0.9, 0.1, 0.5], |x| x);
         assert!((d - (0.9 - 2.0 / 3.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bootstrap_accepts_a_true_lognormal_and_rejects_a_uniform() {
+        let mut rng = flight_rng(11, 0);
+        let ln: Vec<f64> = (0..300)
+            .map(|_| {
+                let z: f64 = rand_distr::Distribution::sample(&rand_distr::StandardNormal, &mut rng);
+                (0.2 * z - 0.3).exp()
+            })
+            .collect();
+        let r = ks_lognormal(&ln, 200, 1).unwrap();
+        assert!(r.bootstrap_p_value.unwrap() > 0.05, "{r:?}");
+        let un: Vec<f64> = (0..300).map(|_| 1.0 + crate::rng::unit_f64(&mut rng)).collect();
+        let r = ks_lognormal(&un, 200, 1).unwrap();
+        assert!(r.bootstrap_p_value.unwrap() < 0.01, "{r:?}");
+        // a Gumbel sample is accepted as Gumbel
+        let g = crate::wind_speed::Gumbel::from_mean_std(50.0, 2.0).unwrap();
+        let gs: Vec<f64> = (0..300)
+            .map(|_| g.quantile(crate::rng::open_unit_f64(&mut rng)))
+            .collect();
+        assert!(ks_gumbel(&gs, 200, 1).unwrap().bootstrap_p_value.unwrap() > 0.05);
     }
 
     #[test]

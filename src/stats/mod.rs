@@ -6,7 +6,7 @@ mod ks;
 mod moments;
 
 pub use fit::{fit_gumbel, fit_lognormal, GaussianKde, LogNormal};
-pub use ks::{kolmogorov_p_value, ks_bootstrap_p_value, ks_statistic, KsResult};
+pub use ks::{kolmogorov_p_value, ks_bootstrap_p_value, ks_gumbel, ks_lognormal, ks_statistic, KsResult};
 pub use moments::{describe, Descriptive, Moments};
 
 /// Relative error ε = (x − x₀)/x₀ (Eq. 21), with the scale floor of PHYSICS.md §8: when
