@@ -40,12 +40,16 @@ fn step_loop_does_not_allocate() {
             .wind_speed(45.0)
             .gust(gust)
             .record_planes(&[20.0, 30.0])
+            // targets too: the source building and a window downstream
+            .buildings(&[windborne::targets::Building::kordi(0.5)])
+            .facades(&[windborne::targets::Facade::new(glam::DVec3::new(15.0, 0.0, 3.0), 20.0, 20.0, 0.0).unwrap()])
             .time_step(0.01)
             .build()
             .unwrap();
         sim.step().unwrap();
         let before = ALLOCS.load(Ordering::SeqCst);
         let contact = sim.run_to_contact().unwrap();
+        assert!(!sim.facade_passes().is_empty(), "the window records a pass");
         // and a second flight on the same simulation
         sim.restart(start_state(0.2), MeanWind::new(40.0), flight_rng(9, 1))
             .unwrap();
