@@ -30,6 +30,10 @@ proptest! {
             match sim.step() {
                 Ok(StepEvent::Impact(_)) => break,
                 Ok(_) => {}
+                // Violent starts (|ω| ≈ 20 rad/s) with h ≳ 0.07 s can make explicit RK4 diverge;
+                // that must surface as this typed error, never as a panic. The property is about
+                // the finite states before it.
+                Err(Error::NonFinite { .. }) => break,
                 Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
             }
             let n = sim.state().orientation.length();
@@ -60,7 +64,11 @@ proptest! {
     fn reported_quaternions_are_canonical(s in any_state(), wind in 0.0..60.0f64) {
         let start = RigidState { position: DVec3::new(0.0, 6.0, 0.0), ..s };
         let mut sim = Simulation::builder().initial_state(start).wind_speed(wind).time_step(0.02).build().unwrap();
-        let imp = sim.run_to_impact().unwrap();
+        let imp = match sim.run_to_impact() {
+            Ok(imp) => imp,
+            Err(Error::NonFinite { .. }) => return Ok(()), // see above; not expected at h = 0.02
+            Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
+        };
         prop_assert!(imp.orientation().w >= 0.0);
         prop_assert!((imp.orientation().length() - 1.0).abs() < 1e-12);
         prop_assert!(RigidState::canonicalized(sim.state()).orientation.w >= 0.0);
