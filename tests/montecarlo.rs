@@ -257,3 +257,14 @@ fn scenarios_outcomes_and_summaries_round_trip_through_json() {
     let again: MonteCarloRun = serde_json::from_str(&serde_json::to_string(&run).unwrap()).unwrap();
     assert!(again == run, "outcomes changed in a JSON round trip");
 }
+
+#[test]
+fn quantiles_of_the_outcome_list_agree_with_the_streaming_extremes() {
+    let run = engine(45.0, 500, 21, 2).run().unwrap();
+    let t = run.summary.totals();
+    assert_eq!(run.quantile(0.0, |o| o.landing.x), t.landing_x.min);
+    assert_eq!(run.quantile(1.0, |o| o.landing.x), t.landing_x.max);
+    let median = run.quantile(0.5, |o| o.v_mag);
+    let below = run.outcomes.iter().filter(|o| o.v_mag < median).count();
+    assert!((below as i64 - 250).abs() <= 1, "{below} of 500 below the median");
+}
