@@ -2,24 +2,44 @@
 //! allocations between the first and the last step of a flight.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 use windborne::prelude::*;
 use windborne::rng::flight_rng;
 use windborne::scenario::start_state;
 
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+// Counted per thread, so that allocations of the test harness's other threads do not count.
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        let _ = ALLOCS.try_with(|n| n.set(n.get() + 1));
+    }
+}
+
+/// Allocations made by this thread while running `f`.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    ALLOCS.with(|n| n.set(0));
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    ALLOCS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(p, l, n) }
     }
 }
@@ -47,15 +67,29 @@ fn step_loop_does_not_allocate() {
             .build()
             .unwrap();
         sim.step().unwrap();
-        let before = ALLOCS.load(Ordering::SeqCst);
-        let contact = sim.run_to_contact().unwrap();
-        assert!(!sim.facade_passes().is_empty(), "the window records a pass");
-        // and a second flight on the same simulation
-        sim.restart(start_state(0.2), MeanWind::new(40.0), flight_rng(9, 1))
-            .unwrap();
-        sim.run_to_contact().unwrap();
-        let after = ALLOCS.load(Ordering::SeqCst);
-        assert_eq!(after - before, 0, "allocations in the step loop");
+        let mut contact = None;
+        let mut passes = 0;
+        let n = allocations_in(|| {
+            contact = Some(sim.run_to_contact().unwrap());
+            passes = sim.facade_passes().len();
+            // and a second flight on the same simulation
+            sim.restart(start_state(0.2), MeanWind::new(40.0), flight_rng(9, 1))
+                .unwrap();
+            sim.run_to_contact().unwrap();
+        });
+        assert_eq!(n, 0, "allocations in the step loop");
+        let contact = contact.unwrap();
+        assert!(passes > 0, "the window records a pass");
         assert!(contact.time > 1.0);
     }
+}
+
+#[test]
+fn the_counter_sees_allocations() {
+    // the check above cannot pass vacuously: a Vec allocation is counted
+    let n = allocations_in(|| {
+        let v: Vec<u64> = Vec::with_capacity(std::hint::black_box(16));
+        std::hint::black_box(v);
+    });
+    assert_eq!(n, 1);
 }

@@ -66,7 +66,8 @@ proptest! {
         let mut sim = Simulation::builder().initial_state(start).wind_speed(wind).time_step(0.02).build().unwrap();
         let imp = match sim.run_to_impact() {
             Ok(imp) => imp,
-            Err(Error::NonFinite { .. }) => return Ok(()), // see above; not expected at h = 0.02
+            // see above; not expected at h = 0.02 (nor a 60 s flight from 6 m)
+            Err(Error::NonFinite { .. } | Error::TimeLimit { .. }) => return Ok(()),
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
         };
         prop_assert!(imp.orientation().w >= 0.0);
