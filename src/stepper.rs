@@ -65,15 +65,23 @@ impl HermiteSegment {
         }
     }
 
+    /// Hermite basis (H00, H10, H01, H11) at τ.
+    #[inline]
+    fn basis(tau: f64) -> [f64; 4] {
+        let t2 = tau * tau;
+        let t3 = t2 * tau;
+        [
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + tau,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        ]
+    }
+
     /// Position p(τ), m.
     #[inline]
     pub fn position(&self, tau: f64) -> DVec3 {
-        let t2 = tau * tau;
-        let t3 = t2 * tau;
-        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-        let h10 = t3 - 2.0 * t2 + tau;
-        let h01 = -2.0 * t3 + 3.0 * t2;
-        let h11 = t3 - t2;
+        let [h00, h10, h01, h11] = Self::basis(tau);
         self.p0 * h00 + self.v0 * (self.h * h10) + self.p1 * h01 + self.v1 * (self.h * h11)
     }
 
@@ -81,12 +89,7 @@ impl HermiteSegment {
     /// [`position`](Self::position), bit for bit, at a third of the cost (root finding).
     #[inline]
     pub fn component(&self, tau: f64, axis: usize) -> f64 {
-        let t2 = tau * tau;
-        let t3 = t2 * tau;
-        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-        let h10 = t3 - 2.0 * t2 + tau;
-        let h01 = -2.0 * t3 + 3.0 * t2;
-        let h11 = t3 - t2;
+        let [h00, h10, h01, h11] = Self::basis(tau);
         self.p0[axis] * h00 + self.v0[axis] * (self.h * h10) + self.p1[axis] * h01 + self.v1[axis] * (self.h * h11)
     }
 
