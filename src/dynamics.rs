@@ -1,6 +1,7 @@
 //! The state derivative of PHYSICS.md §2: Newton–Euler with quaternion kinematics.
 
-use crate::aero::{body_loads, BodyLoads, CoefficientModel};
+use crate::aero::loads::body_loads_scaled;
+use crate::aero::{BodyLoads, CoefficientModel};
 use crate::environment::{AeroOptions, Environment};
 use crate::plate::Plate;
 use crate::state::RigidState;
@@ -42,13 +43,33 @@ pub struct FlightModel<C> {
     aero: AeroOptions,
     coefficients: C,
     inertia: DVec3,
+    inverse_inertia: DVec3,
+    inverse_mass: f64,
+}
+
+/// The global→body rotation by q̂ = q/|q| from the unnormalised q, without the division by
+/// |q|²: returns (|q|² q̂⁻¹ d q̂, |q|², |q|² X_p in global axes). The matrix |q|² R(q̂) needs
+/// products of q only.
+#[inline(always)]
+fn to_body_frame(q: DQuat, d: DVec3) -> (DVec3, f64, DVec3) {
+    let (w, x, y, z) = (q.w, q.x, q.y, q.z);
+    let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+    let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
+    // |q|² R(q̂), column by column
+    let c0 = DVec3::new(ww + xx - yy - zz, 2.0 * (xy + wz), 2.0 * (xz - wy));
+    let c1 = DVec3::new(2.0 * (xy - wz), ww - xx + yy - zz, 2.0 * (yz + wx));
+    let c2 = DVec3::new(2.0 * (xz + wy), 2.0 * (yz - wx), ww - xx - yy + zz);
+    (DVec3::new(c0.dot(d), c1.dot(d), c2.dot(d)), q.length_squared(), c0)
 }
 
 impl<C: CoefficientModel> FlightModel<C> {
     /// Bundles the flight's constant inputs.
     pub fn new(plate: Plate, environment: Environment, aero: AeroOptions, coefficients: C) -> Self {
+        let inertia = plate.inertia();
         Self {
-            inertia: plate.inertia(),
+            inertia,
+            inverse_inertia: DVec3::ONE / inertia,
+            inverse_mass: 1.0 / plate.mass(),
             plate,
             environment,
             aero,
@@ -76,40 +97,42 @@ impl<C: CoefficientModel> FlightModel<C> {
     /// Aerodynamic loads (body axes) at `state` in the global wind `wind` (m/s).
     #[inline]
     pub fn loads(&self, state: &RigidState, wind: DVec3) -> BodyLoads {
-        let q = state.orientation.normalize();
-        let u_body = q.conjugate() * (state.velocity - wind);
-        body_loads(
+        let (u_scaled, n2, _) = to_body_frame(state.orientation, state.velocity - wind);
+        body_loads_scaled(
             &self.plate,
             &self.environment,
             &self.aero,
             &self.coefficients,
-            u_body,
+            u_scaled,
+            n2,
             state.angular_velocity,
         )
+        .0
     }
 
     /// Right-hand side f(s) in the global wind `wind` (m/s):
     /// ẋ = v; m v̇ = q̂ F_p q̂⁻¹ − m g y; q̇ = ½ q̂ ⊗ (0, ω); I ω̇ = M_p − ω × (I ω),
     /// with q̂ = q/|q| used everywhere.
-    #[inline]
+    #[inline(always)]
     pub fn derivative(&self, state: &RigidState, wind: DVec3) -> StateDerivative {
-        let q = state.orientation.normalize();
         let w = state.angular_velocity;
-        let u_body = q.conjugate() * (state.velocity - wind);
-        let loads = body_loads(
+        let (u_scaled, n2, normal_scaled) = to_body_frame(state.orientation, state.velocity - wind);
+        let (loads, inv_n2) = body_loads_scaled(
             &self.plate,
             &self.environment,
             &self.aero,
             &self.coefficients,
-            u_body,
+            u_scaled,
+            n2,
             w,
         );
-        let m = self.plate.mass();
-        let force = q * DVec3::new(loads.normal_force, 0.0, 0.0);
-        let accel = force / m - DVec3::new(0.0, self.environment.gravity, 0.0);
+        let normal = normal_scaled * inv_n2;
+        // q̂ F_p q̂⁻¹ = F_X X_p(global); 1/m and 1/I are precomputed.
+        let accel = normal * self.inverse_mass * loads.normal_force - DVec3::new(0.0, self.environment.gravity, 0.0);
+        let q = state.orientation * inv_n2.sqrt();
         let q_dot = q * DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * 0.5;
         let iw = self.inertia * w;
-        let w_dot = (loads.moment - w.cross(iw)) / self.inertia;
+        let w_dot = (loads.moment - w.cross(iw)) * self.inverse_inertia;
         StateDerivative {
             position: state.velocity,
             velocity: accel,

@@ -40,6 +40,7 @@
 
 pub mod aero;
 pub mod dynamics;
+mod elementary;
 pub mod environment;
 pub mod error;
 pub mod gust;

@@ -445,7 +445,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let seg = HermiteSegment::between(&self.state, &next, self.h);
         let ground = self.ground;
         let mut hit: Option<(f64, Option<usize>)> = if next.position.y <= ground && self.state.position.y > ground {
-            first_root(|tau| seg.component(tau, 1) - ground).map(|t| (t, None))
+            {
+                let y = seg.axis(1);
+                first_root(|tau| y.value(tau) - ground)
+            }
+            .map(|t| (t, None))
         } else {
             None
         };
@@ -461,7 +465,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
                 continue;
             }
-            let Some(tau) = first_root(|tau| x_k - seg.component(tau, 0)) else {
+            let x = seg.axis(0);
+            let Some(tau) = first_root(|tau| x_k - x.value(tau)) else {
                 continue;
             };
             if tau > limit {

@@ -1,7 +1,7 @@
 //! Classical RK4 (PHYSICS.md §2) and event location inside a step (§5).
 
 use crate::aero::CoefficientModel;
-use crate::dynamics::FlightModel;
+use crate::dynamics::{FlightModel, StateDerivative};
 use crate::state::RigidState;
 use glam::DVec3;
 
@@ -19,19 +19,31 @@ pub fn rk4_step<C: CoefficientModel>(
     mut wind: impl FnMut(u8, f64, f64) -> DVec3,
 ) -> RigidState {
     let half = 0.5 * h;
-    let k1 = model.derivative(state, wind(0, t, 0.0));
-    let k2 = model.derivative(&state.add_scaled(half, &k1), wind(1, t + half, half));
-    let k3 = model.derivative(&state.add_scaled(half, &k2), wind(2, t + half, 0.0));
-    let k4 = model.derivative(&state.add_scaled(h, &k3), wind(3, t + h, half));
+    // The four stages in one loop, so the (inlined) derivative appears once in the machine
+    // code: four copies overflow the CPU's decoded-instruction cache. Stage i evaluates
+    // f(t + c_i, s + c_i k_{i−1}) and adds w_i k_i to the sum; the arithmetic, and its order,
+    // are exactly those of the four stages written out (k1 + 2k2 + 2k3 + k4; w = 1 is exact).
+    const WEIGHT: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
+    let mut k = model.derivative(state, wind(0, t, 0.0));
+    let mut sum = k;
+    for stage in 1..4u8 {
+        let c = if stage == 3 { h } else { half };
+        let elapsed = if stage == 2 { 0.0 } else { half };
+        k = model.derivative(&state.add_scaled(c, &k), wind(stage, t + c, elapsed));
+        let w = WEIGHT[usize::from(stage)];
+        sum = StateDerivative {
+            position: sum.position + w * k.position,
+            velocity: sum.velocity + w * k.velocity,
+            orientation: sum.orientation + k.orientation * w,
+            angular_velocity: sum.angular_velocity + w * k.angular_velocity,
+        };
+    }
     let sixth = h / 6.0;
     let mut next = RigidState {
-        position: state.position + (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position) * sixth,
-        velocity: state.velocity + (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) * sixth,
-        orientation: state.orientation
-            + (k1.orientation + k2.orientation * 2.0 + k3.orientation * 2.0 + k4.orientation) * sixth,
-        angular_velocity: state.angular_velocity
-            + (k1.angular_velocity + 2.0 * k2.angular_velocity + 2.0 * k3.angular_velocity + k4.angular_velocity)
-                * sixth,
+        position: state.position + sum.position * sixth,
+        velocity: state.velocity + sum.velocity * sixth,
+        orientation: state.orientation + sum.orientation * sixth,
+        angular_velocity: state.angular_velocity + sum.angular_velocity * sixth,
     };
     next.orientation = next.orientation.normalize();
     next
@@ -89,8 +101,19 @@ impl HermiteSegment {
     /// [`position`](Self::position), bit for bit, at a third of the cost (root finding).
     #[inline]
     pub fn component(&self, tau: f64, axis: usize) -> f64 {
-        let [h00, h10, h01, h11] = Self::basis(tau);
-        self.p0[axis] * h00 + self.v0[axis] * (self.h * h10) + self.p1[axis] * h01 + self.v1[axis] * (self.h * h11)
+        self.axis(axis).value(tau)
+    }
+
+    /// The scalar interpolant of one axis (0 = x, 1 = y, 2 = z), for repeated evaluation.
+    #[inline]
+    pub fn axis(&self, axis: usize) -> HermiteComponent {
+        HermiteComponent {
+            p0: self.p0[axis],
+            v0: self.v0[axis],
+            p1: self.p1[axis],
+            v1: self.v1[axis],
+            h: self.h,
+        }
     }
 
     /// Velocity p'(τ)/h, m/s.
@@ -105,6 +128,30 @@ impl HermiteSegment {
     }
 }
 
+/// One axis of a [`HermiteSegment`]: p(τ) = H00 p0 + H10 h v0 + H01 p1 + H11 h v1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HermiteComponent {
+    /// Start coordinate, m.
+    pub p0: f64,
+    /// Start velocity component, m/s.
+    pub v0: f64,
+    /// End coordinate, m.
+    pub p1: f64,
+    /// End velocity component, m/s.
+    pub v1: f64,
+    /// Step length, s.
+    pub h: f64,
+}
+
+impl HermiteComponent {
+    /// p(τ), m: bit for bit the matching component of [`HermiteSegment::position`].
+    #[inline]
+    pub fn value(&self, tau: f64) -> f64 {
+        let [h00, h10, h01, h11] = HermiteSegment::basis(tau);
+        self.p0 * h00 + self.v0 * (self.h * h10) + self.p1 * h01 + self.v1 * (self.h * h11)
+    }
+}
+
 /// First root in (0, 1] of a function with `f(0) > 0` and `f(1) <= 0`: the first of
 /// τ = k/8 (k = 1…8) with f(τ) ≤ 0 brackets it, then bisection to |Δτ| < 1e-15.
 /// Returns the midpoint of the final bracket, or `None` if no k/8 has f ≤ 0.
@@ -116,6 +163,11 @@ pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
 
 /// Bisection of a bracket with `f(lo) > 0 >= f(hi)` to |Δτ| < 1e-15; returns the midpoint of
 /// the final bracket.
+///
+/// Plain bisection, computed two levels at a time: with the midpoint m, both candidate
+/// midpoints of the next level, ½(lo + m) and ½(m + hi), are evaluated together with f(m),
+/// so the three evaluations overlap instead of forming one long chain. The brackets, the
+/// evaluation points and the result are bit for bit those of one level at a time (tested).
 #[inline]
 pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
     while hi - lo >= 1e-15 {
@@ -123,11 +175,21 @@ pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
         if mid <= lo || mid >= hi {
             break;
         }
-        if f(mid) <= 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
+        let (left, right) = (0.5 * (lo + mid), 0.5 * (mid + hi));
+        let (f_mid, f_left, f_right) = (f(mid), f(left), f(right));
+        // the sign of f is data, not a predictable pattern: select, do not branch
+        let below = f_mid <= 0.0;
+        hi = if below { mid } else { hi };
+        lo = if below { lo } else { mid };
+        let (next, f_next) = if below { (left, f_left) } else { (right, f_right) };
+        // second level, with the same stopping rules as the first
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN widths stop, as in the loop condition
+        if !(hi - lo >= 1e-15) || next <= lo || next >= hi {
+            break;
         }
+        let below = f_next <= 0.0;
+        hi = if below { next } else { hi };
+        lo = if below { lo } else { next };
     }
     0.5 * (lo + hi)
 }
@@ -136,6 +198,119 @@ pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+    use rand::{RngExt, SeedableRng};
+
+    /// The textbook loop, one level per iteration: the reference for `bisect_root`.
+    fn bisect_one_level(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> (f64, usize) {
+        let mut evaluations = 0;
+        while hi - lo >= 1e-15 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            evaluations += 1;
+            if f(mid) <= 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        (0.5 * (lo + hi), evaluations)
+    }
+
+    #[test]
+    fn stage_loop_is_the_written_out_rk4_bit_for_bit() {
+        use crate::aero::AnalyticPlate;
+        use crate::environment::{AeroOptions, Environment};
+        use crate::plate::Plate;
+        use glam::DQuat;
+        let model = FlightModel::new(
+            Plate::roof_sheathing(),
+            Environment::default(),
+            AeroOptions::default(),
+            AnalyticPlate::default(),
+        );
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(5);
+        for _ in 0..200 {
+            let state = RigidState {
+                position: DVec3::new(rng.random(), 5.0 + rng.random::<f64>(), rng.random()),
+                velocity: DVec3::new(rng.random_range(-20.0..20.0), rng.random_range(-20.0..20.0), 1.0),
+                orientation: DQuat::from_euler(glam::EulerRot::YZX, rng.random(), rng.random(), rng.random()),
+                angular_velocity: DVec3::new(rng.random_range(-9.0..9.0), 2.0, rng.random_range(-9.0..9.0)),
+            };
+            let (t, h) = (rng.random::<f64>(), 0.05);
+            // a wind that depends on all three clock arguments
+            let wind = |stage: u8, time: f64, elapsed: f64| DVec3::new(30.0 + time, f64::from(stage), elapsed);
+            let half = 0.5 * h;
+            let k1 = model.derivative(&state, wind(0, t, 0.0));
+            let k2 = model.derivative(&state.add_scaled(half, &k1), wind(1, t + half, half));
+            let k3 = model.derivative(&state.add_scaled(half, &k2), wind(2, t + half, 0.0));
+            let k4 = model.derivative(&state.add_scaled(h, &k3), wind(3, t + h, half));
+            let sixth = h / 6.0;
+            let want = RigidState {
+                position: state.position + (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position) * sixth,
+                velocity: state.velocity + (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) * sixth,
+                orientation: (state.orientation
+                    + (k1.orientation + k2.orientation * 2.0 + k3.orientation * 2.0 + k4.orientation) * sixth)
+                    .normalize(),
+                angular_velocity: state.angular_velocity
+                    + (k1.angular_velocity
+                        + 2.0 * k2.angular_velocity
+                        + 2.0 * k3.angular_velocity
+                        + k4.angular_velocity)
+                        * sixth,
+            };
+            let got = rk4_step(&model, &state, t, h, wind);
+            let bits = |s: &RigidState| {
+                [
+                    s.position.to_array(),
+                    s.velocity.to_array(),
+                    s.angular_velocity.to_array(),
+                ]
+                .concat()
+                .into_iter()
+                .chain(s.orientation.to_array())
+                .map(f64::to_bits)
+                .collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&got), bits(&want));
+        }
+    }
+
+    #[test]
+    fn two_level_bisection_is_bit_identical_to_one_level() {
+        // Random Hermite components (including several roots in one bracket and tangencies
+        // rounded to zero) and random brackets, widths from 1/8 down to a few ulp.
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(11);
+        let mut deep = 0;
+        for case in 0..20_000 {
+            let c = HermiteComponent {
+                p0: rng.random_range(-1.0..1.0),
+                v0: rng.random_range(-60.0..60.0),
+                p1: rng.random_range(-1.0..1.0),
+                v1: rng.random_range(-60.0..60.0),
+                h: 0.05,
+            };
+            let lo: f64 = rng.random_range(0.0..0.875);
+            let width = if case % 10 == 0 {
+                1e-14 * rng.random::<f64>()
+            } else {
+                0.125
+            };
+            let hi = (lo + width).min(1.0);
+            let f = |t: f64| c.value(t);
+            let (want, n) = bisect_one_level(lo, hi, f);
+            deep = deep.max(n);
+            assert_eq!(bisect_root(lo, hi, f).to_bits(), want.to_bits(), "case {case}");
+        }
+        assert!(deep >= 46, "the sample must reach full depth, got {deep}");
+        // NaN from f behaves the same (every NaN moves lo up)
+        let f = |t: f64| if t > 0.3 { f64::NAN } else { 1.0 - t };
+        assert_eq!(
+            bisect_root(0.0, 0.5, f).to_bits(),
+            bisect_one_level(0.0, 0.5, f).0.to_bits()
+        );
+    }
 
     #[test]
     fn component_equals_position_bit_for_bit() {

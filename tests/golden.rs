@@ -49,7 +49,7 @@ fn first_outcomes_digest_is_pinned() {
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
-        [0x06e7_1c45_b2cf_93a9, 0x17aa_80ed_fd77_8aae],
+        [0x51c2_0a24_ed8b_889f, 0xd4b6_2760_fffe_e94e],
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }

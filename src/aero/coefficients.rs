@@ -1,6 +1,6 @@
 //! Normal-force and centre-of-pressure coefficients (PHYSICS.md §4, "Coefficients").
 
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_2_PI, PI};
 
 /// Coefficients at one flow condition.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,10 +46,11 @@ macro_rules! forward_coefficient_model {
 
 forward_coefficient_model!(&T, std::sync::Arc<T>, Box<T>);
 
-/// Finite-wing lift slope C_Lα = 2π / (1 + 2/AR), per radian.
-#[inline]
+/// Finite-wing lift slope C_Lα = 2π / (1 + 2/AR), per radian, computed as 2π AR/(AR + 2)
+/// (one division).
+#[inline(always)]
 pub fn lift_slope(aspect_ratio: f64) -> f64 {
-    2.0 * PI / (1.0 + 2.0 / aspect_ratio)
+    2.0 * PI * aspect_ratio / (aspect_ratio + 2.0)
 }
 
 /// The default analytic flat plate (PHYSICS.md §4):
@@ -70,17 +71,19 @@ impl Default for AnalyticPlate {
 }
 
 impl CoefficientModel for AnalyticPlate {
-    #[inline]
+    #[inline(always)]
     fn coefficients(&self, epsilon: f64, _gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
-        let k = lift_slope(aspect_ratio) / self.c_n90;
+        // (1/C_N90 is loop-invariant in a flight; C_Lα is shared with ΔC_N)
+        let k = lift_slope(aspect_ratio) * (1.0 / self.c_n90);
         // tanh(kε)/tanh(kπ/2) through two exponentials: with a = e^{−2kε}, b = e^{−kπ},
         // tanh(kε) = (1 − a)/(1 + a) and tanh(kπ/2) = (1 − b)/(1 + b). The absolute error of
-        // C_N stays below 4e-16 (tested against `tanh`); it is about twice as fast.
-        let a = (-2.0 * k * epsilon).exp();
+        // C_N stays below 4e-16 (tested against `tanh`); it is about twice as fast. The
+        // factor C_N90/tanh(kπ/2) needs AR only, so it is ready before ε is.
         let b = (-k * PI).exp();
+        let a = (-2.0 * k * epsilon).exp();
         AeroCoefficients {
-            normal: self.c_n90 * ((1.0 - a) * (1.0 + b)) / ((1.0 + a) * (1.0 - b)),
-            centre_of_pressure: 0.25 * (1.0 - epsilon / FRAC_PI_2),
+            normal: self.c_n90 * (1.0 + b) * (1.0 - a) / ((1.0 - b) * (1.0 + a)),
+            centre_of_pressure: 0.25 * (1.0 - epsilon * FRAC_2_PI),
         }
     }
     /// The analytic plate depends on γ only through AR.
@@ -94,6 +97,7 @@ impl CoefficientModel for AnalyticPlate {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+    use std::f64::consts::FRAC_PI_2;
 
     #[test]
     fn face_on_is_c_n90_for_every_aspect_ratio() {

@@ -1,5 +1,6 @@
 //! Flow angles and plate planform seen by the relative wind (PHYSICS.md §3).
 
+use crate::elementary::atan2_first_quadrant;
 use crate::plate::Plate;
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
@@ -13,10 +14,11 @@ pub struct FlowAngles {
     pub speed: f64,
     /// In-plane speed s = √(u_Y² + u_Z²), m/s.
     pub in_plane_speed: f64,
-    /// Angle of attack ε = atan2(|u_X|, s) ∈ [0, π/2], rad (π/2 when s = 0), computed as
-    /// atan(|u_X|/s) (cheaper than atan2, equal to it within an ulp or two).
+    /// Angle of attack ε = atan2(|u_X|, s) ∈ [0, π/2], rad (π/2 when s = 0), computed by the
+    /// crate's own branch-free first-quadrant atan2 (within 2 ulp of libm, the same bits on
+    /// every IEEE-754 platform).
     pub epsilon: f64,
-    /// Tilt angle γ = atan2(|u_Z|, |u_Y|) ∈ [0, π/2], rad (0 when s = 0).
+    /// Tilt angle γ = atan2(|u_Z|, |u_Y|) ∈ [0, π/2], rad (0 when s = 0), computed like ε.
     pub gamma: f64,
     /// |cos γ| = |u_Y|/s (1 when s = 0).
     pub cos_gamma: f64,
@@ -47,8 +49,8 @@ impl FlowAngles {
         let speed = (u_body.x * u_body.x + s * s).sqrt();
         let (epsilon, gamma, cos_gamma, sin_gamma) = if s > 0.0 {
             (
-                (ux / s).atan(),
-                if tilt { uz.atan2(uy) } else { f64::NAN },
+                atan2_first_quadrant(ux, s),
+                if tilt { atan2_first_quadrant(uz, uy) } else { f64::NAN },
                 uy / s,
                 uz / s,
             )

@@ -3,9 +3,11 @@
 use super::coefficients::{lift_slope, CoefficientModel};
 use super::flow::FlowAngles;
 use super::sgn;
+use crate::elementary::{atan2_first_quadrant, div2};
 use crate::environment::{AeroOptions, Environment};
 use crate::plate::Plate;
 use glam::DVec3;
+use std::f64::consts::FRAC_PI_2;
 
 /// Aerodynamic loads on the plate in body axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,7 +62,7 @@ pub fn centre_of_pressure(flow: &FlowAngles, h: f64) -> DVec3 {
 
 /// Damping moment of Eq. 13 about each body axis:
 /// M_D,i = C_DM,i · ½ ρ_a (V + |ω| ℓ_i/2) · A · ℓ_i² · ω_i, N m.
-#[inline]
+#[inline(always)]
 pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3, c_dm: DVec3) -> DVec3 {
     let l = plate.damping_lengths();
     let w = omega.length();
@@ -70,7 +72,14 @@ pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3,
 
 /// All aerodynamic loads for a body-axis relative velocity `u_body` (plate minus air) and
 /// body angular velocity `omega`.
-#[inline]
+///
+/// This is the flight loop's fused form of [`FlowAngles`], [`epsilon_rate`],
+/// [`delta_normal_coefficient`], [`centre_of_pressure`] and [`damping_moment`]: the same
+/// equations, rearranged so that one evaluation needs fewer divisions and square roots
+/// (with N = l_Z|u_Y| + l_Y|u_Z| = b s: AR = N²/(A s²), c/s = A/N, and
+/// |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) with P = ε̇ s V² a polynomial in U_p and ω). It agrees
+/// with the composition of those functions to rounding (tested to 1e-12 relative).
+#[inline(always)]
 pub fn body_loads<C: CoefficientModel + ?Sized>(
     plate: &Plate,
     env: &Environment,
@@ -79,7 +88,95 @@ pub fn body_loads<C: CoefficientModel + ?Sized>(
     u_body: DVec3,
     omega: DVec3,
 ) -> BodyLoads {
-    let flow = FlowAngles::compute(u_body, plate, coefficients.uses_tilt());
+    body_loads_scaled(plate, env, options, coefficients, u_body, 1.0, omega).0
+}
+
+/// [`body_loads`] for U_p = `u_scaled` / `norm2` (`norm2` > 0); also returns 1/`norm2`. The
+/// angles ε, γ and AR do not depend on the length of U_p, so they are taken from `u_scaled`
+/// directly; the flight loop passes the body-axis vector before its division by |q|²
+/// (`norm2`), which shortens the dependency chain of an evaluation, and the division 1/|q|²
+/// shares a two-lane division with AR. With `norm2` = 1 this is `body_loads` exactly.
+#[inline(always)]
+pub(crate) fn body_loads_scaled<C: CoefficientModel + ?Sized>(
+    plate: &Plate,
+    env: &Environment,
+    options: &AeroOptions,
+    coefficients: &C,
+    u_scaled: DVec3,
+    norm2: f64,
+    omega: DVec3,
+) -> (BodyLoads, f64) {
+    let area = plate.area();
+    // Angles and aspect ratio from the direction of U_p.
+    let (ax, ay, az) = (u_scaled.x.abs(), u_scaled.y.abs(), u_scaled.z.abs());
+    let s2_dir = u_scaled.y * u_scaled.y + u_scaled.z * u_scaled.z;
+    // s = 0: ε = π/2, γ = 0, so b = l_Z (N/s → l_Z); N and s² are replaced so AR stays b²/A.
+    let s_dir = s2_dir.sqrt();
+    let (epsilon, n_dir, s2_ar) = if s2_dir > 0.0 {
+        (
+            atan2_first_quadrant(ax, s_dir),
+            plate.l_z() * ay + plate.l_y() * az,
+            s2_dir,
+        )
+    } else {
+        (FRAC_PI_2, plate.l_z(), 1.0)
+    };
+    let gamma = match (coefficients.uses_tilt(), s2_dir > 0.0) {
+        (false, _) => f64::NAN,
+        (true, true) => atan2_first_quadrant(az, ay),
+        (true, false) => 0.0,
+    };
+    let (aspect_ratio, scale) = div2(n_dir * n_dir, area * s2_ar, 1.0, norm2);
+    let coef = coefficients.coefficients(epsilon, gamma, aspect_ratio);
+    // Magnitudes from U_p itself.
+    let u_body = u_scaled * scale;
+    let (ux, uy, uz) = (u_body.x, u_body.y, u_body.z);
+    let s2 = uy * uy + uz * uz;
+    let v2 = ux * ux + s2;
+    let n = plate.l_z() * uy.abs() + plate.l_y() * uz.abs();
+    let in_plane = s2 > 0.0 && n > 0.0;
+    // U̇_p = −ω × U_p; P = s² sgn(u_X) u̇_X − |u_X| (u_Y u̇_Y + u_Z u̇_Z) = ε̇ s V².
+    let du = u_body.cross(omega);
+    let p = s2 * sgn(ux) * du.x - ux.abs() * (uy * du.y + uz * du.z);
+    // |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) and c/s = A/N, in one two-lane division
+    let (arg, chord_over_s) = div2(p.abs() * area * (s_dir * scale), 2.0 * n * v2 * v2, area, n);
+    let delta = if options.rotational_normal_force && in_plane {
+        sgn(p) * lift_slope(aspect_ratio) * arg.min(0.4)
+    } else {
+        0.0
+    };
+    let f_x = (coef.normal + delta) * (-sgn(ux) * (0.5 * env.air_density * v2 * area));
+    let mut moment = DVec3::ZERO;
+    if options.centre_of_pressure_moment && in_plane {
+        // r_cp = h c (0, u_Y, u_Z)/s = h (A/N) (0, u_Y, u_Z)
+        let d = coef.centre_of_pressure * chord_over_s * f_x;
+        moment += DVec3::new(0.0, uz * d, -uy * d);
+    }
+    if options.damping_moment {
+        moment += damping_moment(plate, env.air_density, v2.sqrt(), omega, options.damping_coefficients);
+    }
+    (
+        BodyLoads {
+            normal_force: f_x,
+            moment,
+            c_n: coef.normal,
+            delta_c_n: delta,
+        },
+        scale,
+    )
+}
+
+/// The composition of the per-equation functions, kept as the reference for [`body_loads`].
+#[cfg(test)]
+pub(crate) fn body_loads_reference<C: CoefficientModel + ?Sized>(
+    plate: &Plate,
+    env: &Environment,
+    options: &AeroOptions,
+    coefficients: &C,
+    u_body: DVec3,
+    omega: DVec3,
+) -> BodyLoads {
+    let flow = FlowAngles::compute(u_body, plate, true);
     let coef = coefficients.coefficients(flow.epsilon, flow.gamma, flow.aspect_ratio);
     let delta = if options.rotational_normal_force {
         delta_normal_coefficient(&flow, epsilon_rate(u_body, omega))
@@ -265,6 +362,72 @@ mod tests {
             );
             let expect = r.cross(DVec3::new(l.normal_force, 0.0, 0.0));
             assert!((l.moment - expect).length() < 1e-12 * expect.length().max(1.0));
+        }
+    }
+
+    #[test]
+    fn fused_loads_match_the_per_equation_functions() {
+        // body_loads rearranges the equations (fewer divisions); the composition of
+        // FlowAngles, epsilon_rate, delta_normal_coefficient, centre_of_pressure and
+        // damping_moment is the reference. Random flows and spins, all switch settings, both
+        // coefficient models, and the scaled entry point used by the flight loop.
+        use crate::aero::CoefficientTable;
+        use rand::{RngExt, SeedableRng};
+        let p = Plate::roof_sheathing();
+        let env = Environment::default();
+        let analytic = AnalyticPlate::default();
+        let axis = CoefficientTable::uniform_axis(5.0);
+        let table = CoefficientTable::sample(&analytic, &p, &axis, &axis).unwrap();
+        let models: [&dyn CoefficientModel; 2] = [&analytic, &table];
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(3);
+        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale.max(1e-300);
+        for case in 0..20_000 {
+            let mut u = DVec3::new(
+                rng.random_range(-40.0..40.0),
+                rng.random_range(-40.0..40.0),
+                rng.random_range(-40.0..40.0),
+            );
+            match case % 10 {
+                0 => u.y = 0.0,
+                1 => u.z = 0.0,
+                2 => u.x = 0.0,
+                3 => (u.y, u.z) = (0.0, 0.0),
+                _ => {}
+            }
+            let w = DVec3::new(
+                rng.random_range(-30.0..30.0),
+                rng.random_range(-30.0..30.0),
+                rng.random_range(-30.0..30.0),
+            );
+            let opt = AeroOptions {
+                rotational_normal_force: case % 3 != 0,
+                centre_of_pressure_moment: case % 5 != 0,
+                damping_moment: case % 7 != 0,
+                ..Default::default()
+            };
+            let m = models[case % 2];
+            let want = body_loads_reference(&p, &env, &opt, m, u, w);
+            let got = body_loads(&p, &env, &opt, m, u, w);
+            let f_scale = want.normal_force.abs().max(1e-9);
+            assert!(
+                close(got.normal_force, want.normal_force, f_scale),
+                "{case}: {got:?} vs {want:?}"
+            );
+            assert!(
+                close(got.c_n, want.c_n, 1.0) && close(got.delta_c_n, want.delta_c_n, 1.0),
+                "{case}"
+            );
+            let m_scale = want.moment.length().max(1e-9);
+            assert!(
+                (got.moment - want.moment).length() <= 1e-12 * m_scale,
+                "{case}: {got:?} vs {want:?}"
+            );
+            // the flight loop's entry: U_p given as |q|² U_p with |q|² ≠ 1
+            let n2 = rng.random_range(0.5..2.0);
+            let (scaled, inv_n2) = body_loads_scaled(&p, &env, &opt, m, u * n2, n2, w);
+            assert_eq!(inv_n2, 1.0 / n2);
+            assert!(close(scaled.normal_force, want.normal_force, f_scale), "{case}");
+            assert!((scaled.moment - want.moment).length() <= 1e-12 * m_scale, "{case}");
         }
     }
 
