@@ -445,11 +445,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let seg = HermiteSegment::between(&self.state, &next, self.h);
         let ground = self.ground;
         let mut hit: Option<(f64, Option<usize>)> = if next.position.y <= ground && self.state.position.y > ground {
-            {
-                let y = seg.axis(1);
-                first_root(|tau| y.value(tau) - ground)
-            }
-            .map(|t| (t, None))
+            { seg.axis(1).first_crossing(ground, 1.0) }.map(|t| (t, None))
         } else {
             None
         };
@@ -465,8 +461,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
                 continue;
             }
-            let x = seg.axis(0);
-            let Some(tau) = first_root(|tau| x_k - x.value(tau)) else {
+            // x_k − x(τ) = −(x(τ) − x_k) exactly
+            let Some(tau) = seg.axis(0).first_crossing(x_k, -1.0) else {
                 continue;
             };
             if tau > limit {

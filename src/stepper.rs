@@ -150,6 +150,101 @@ impl HermiteComponent {
         let [h00, h10, h01, h11] = HermiteSegment::basis(tau);
         self.p0 * h00 + self.v0 * (self.h * h10) + self.p1 * h01 + self.v1 * (self.h * h11)
     }
+
+    /// dp/dτ, m (per unit τ, i.e. h times the velocity).
+    #[inline]
+    fn slope(&self, tau: f64) -> f64 {
+        let t2 = tau * tau;
+        self.p0 * (6.0 * t2 - 6.0 * tau)
+            + self.v0 * self.h * (3.0 * t2 - 4.0 * tau + 1.0)
+            + self.p1 * (6.0 * tau - 6.0 * t2)
+            + self.v1 * self.h * (3.0 * t2 - 2.0 * tau)
+    }
+
+    /// The first crossing of `level` in the direction `sign`: exactly
+    /// [`first_root`]`(|τ| sign · (value(τ) − level))` (`sign` = ±1), bit for bit, but faster.
+    ///
+    /// Bisection spends most of its ~47 levels far from the root, where the sign of the
+    /// computed cubic is certain. When the cubic is monotone on the bracket (checked, with an
+    /// allowance for rounding), a few Newton steps locate the root τ̃ with a proven error bound;
+    /// every bisection level whose midpoint lies farther from τ̃ than that bound plus the
+    /// rounding error of an evaluation (divided by the smallest slope) is decided without
+    /// evaluating, which skips the first ~30 levels in one step. The remaining levels are
+    /// evaluated exactly as [`bisect_root`] does. Without a certificate it is plain bisection.
+    pub fn first_crossing(&self, level: f64, sign: f64) -> Option<f64> {
+        let f = |tau: f64| sign * (self.value(tau) - level);
+        let k = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0)?;
+        let (lo, hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
+        let (lo, hi) = self.skip_certain_levels(lo, hi, level, sign, &f).unwrap_or((lo, hi));
+        Some(bisect_root(lo, hi, f))
+    }
+
+    /// The bracket after the bisection levels whose outcome is certain, or `None` when no
+    /// certificate is available (see [`first_crossing`](Self::first_crossing)).
+    fn skip_certain_levels(
+        &self,
+        lo: f64,
+        hi: f64,
+        level: f64,
+        sign: f64,
+        f: &impl Fn(f64) -> f64,
+    ) -> Option<(f64, f64)> {
+        let eps = f64::EPSILON;
+        let size = self.p0.abs() + (self.v0 * self.h).abs() + self.p1.abs() + (self.v1 * self.h).abs();
+        // |computed f − exact f| ≤ noise anywhere in [0, 1] (the basis values are at most 1
+        // in size; a worst-case count of the roundings gives 17 ε, 32 ε leaves room)
+        let noise = 32.0 * eps * (size + level.abs());
+        // f' = sign · p', p' a quadratic a τ² + b τ + c: its extremes on [lo, hi] are at the
+        // ends and the vertex; f must decrease (f(lo) > 0 ≥ f(hi)) with |f'| ≥ m > 0.
+        let a = 6.0 * self.p0 + 3.0 * self.v0 * self.h - 6.0 * self.p1 + 3.0 * self.v1 * self.h;
+        let b = -6.0 * self.p0 - 4.0 * self.v0 * self.h + 6.0 * self.p1 - 2.0 * self.v1 * self.h;
+        let mut slopes = [sign * self.slope(lo), sign * self.slope(hi), -1.0];
+        let vertex = -b / (2.0 * a);
+        if vertex > lo && vertex < hi {
+            slopes[2] = sign * self.slope(vertex);
+        }
+        let steepest_rounding = 64.0 * 6.0 * eps * size;
+        let m = slopes.iter().map(|d| -d).fold(f64::INFINITY, f64::min) - steepest_rounding;
+        if !(m > 0.0 && m.is_finite() && noise.is_finite()) {
+            return None;
+        }
+        // Newton from the secant point, kept inside the bracket
+        let (f_lo, f_hi) = (f(lo), f(hi));
+        if !(f_lo > 0.0 && f_hi <= 0.0) {
+            return None;
+        }
+        let mut t = (lo + f_lo / (f_lo - f_hi) * (hi - lo)).clamp(lo, hi);
+        for _ in 0..6 {
+            let step = f(t) / (sign * self.slope(t));
+            t = (t - step).clamp(lo, hi);
+            if !(step.abs() > 1e-17) {
+                break;
+            }
+        }
+        // |t − τ*| ≤ |exact f(t)|/m ≤ (|f(t)| + noise)/m, and a midpoint x with
+        // |x − t| > margin has |x − τ*| > noise/m, so its computed f has the sign of τ* − x
+        let margin = (f(t).abs() + 2.0 * noise) / m;
+        if !margin.is_finite() {
+            return None;
+        }
+        // Skip n levels at once: their midpoints are the grid of spacing w = (hi − lo)/2^n
+        // on the bracket; all must be farther than the margin from t. Cells of the grid are
+        // exact binary fractions, so the bracket equals the one bisection would reach.
+        let mut w = hi - lo;
+        while w * 0.5 > 64.0 * margin && w * 0.5 >= 2e-15 {
+            w *= 0.5;
+        }
+        if w == hi - lo {
+            return None;
+        }
+        let cells = ((t - lo) / w).floor();
+        let cell_lo = lo + cells * w;
+        let gap = (t - cell_lo).min(cell_lo + w - t);
+        if !(gap > margin) || cell_lo < lo || cell_lo + w > hi {
+            return None;
+        }
+        Some((cell_lo, cell_lo + w))
+    }
 }
 
 /// First root in (0, 1] of a function with `f(0) > 0` and `f(1) <= 0`: the first of
@@ -275,6 +370,54 @@ mod tests {
             };
             assert_eq!(bits(&got), bits(&want));
         }
+    }
+
+    #[test]
+    fn first_crossing_is_first_root_bit_for_bit() {
+        // Random steps of a falling or flying plate (positions of tens of metres, speeds up
+        // to 60 m/s), levels placed so that the step crosses them, both directions, and
+        // curved components with several crossings or a near-tangency.
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(21);
+        let (mut skipped, mut total) = (0, 0);
+        for case in 0..50_000 {
+            let h = [0.05, 0.005, 0.3][case % 3];
+            let p0: f64 = rng.random_range(-50.0..50.0);
+            let v0: f64 = rng.random_range(-60.0..60.0);
+            let v1 = if case % 4 == 0 {
+                -v0
+            } else {
+                v0 + rng.random_range(-10.0..10.0)
+            };
+            let p1 = p0 + 0.5 * (v0 + v1) * h + rng.random_range(-0.1..0.1) * h;
+            let c = HermiteComponent { p0, v0, p1, v1, h };
+            let tau: f64 = rng.random();
+            let level = c.value(tau)
+                + if case % 7 == 0 {
+                    0.0
+                } else {
+                    rng.random_range(-1e-3..1e-3)
+                };
+            for sign in [1.0, -1.0] {
+                let f = |t: f64| sign * (c.value(t) - level);
+                if !(f(0.0) > 0.0) {
+                    continue;
+                }
+                let want = first_root(f);
+                let got = c.first_crossing(level, sign);
+                assert_eq!(
+                    got.map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "case {case}: {c:?} {level} {sign}"
+                );
+                if let Some(k) = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0) {
+                    let (lo, hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
+                    total += 1;
+                    skipped += usize::from(c.skip_certain_levels(lo, hi, level, sign, &f).is_some());
+                }
+            }
+        }
+        // the shortcut must be what the test exercises, not the fallback
+        assert!(total > 20_000 && skipped * 10 > total * 8, "{skipped} of {total}");
     }
 
     #[test]
