@@ -87,6 +87,95 @@ pub(crate) fn div2(a0: f64, b0: f64, a1: f64, b1: f64) -> (f64, f64) {
     }
 }
 
+/// S(r) ≈ (e^r − 1 − r)/r² on |r| ≤ ln2/2, coefficients of r⁰…r⁹, from a Chebyshev fit in
+/// 60-digit arithmetic (mpmath `chebyfit`, 10 terms); the fit's error in r² S(r) is below
+/// 2e-17 e^r. They are close to the Taylor coefficients 1/2!, 1/3!, …, 1/11!.
+const EXP_S: [f64; 10] = [
+    0.5000000000000001,
+    0.16666666666666669,
+    0.041666666666624164,
+    0.008333333333330065,
+    0.001388888891719689,
+    0.00019841269863040675,
+    2.480152132210459e-05,
+    2.7557268480106926e-06,
+    2.762007600563138e-07,
+    2.5100375929185925e-08,
+];
+
+/// 1.5 · 2^52: adding it rounds x/ln2 to an integer held in the low mantissa bits.
+const EXP_SHIFT: f64 = 6_755_399_441_055_744.0;
+/// ln 2 in two parts; n · LN2_HI is exact for |n| < 2^21.
+const LN2_HI: f64 = f64::from_bits(0x3FE6_2E42_FEE0_0000);
+const LN2_LO: f64 = f64::from_bits(0x3DEA_39EF_3579_3C76);
+/// Arguments up to this size take the fast path (2^n stays a normal number).
+const EXP_FAST: f64 = 708.0;
+
+/// (e^x₀, e^x₁). For |x| ≤ 708 (every argument the analytic plate produces, −17 ≤ x ≤ 0):
+/// x = n ln2 + r with n = round(x/ln2) (Cody–Waite, ln2 in two parts), e^r = 1 + r + r² S(r)
+/// by Estrin's scheme, times 2^n assembled from its bits; on x86-64 both lanes in one pass
+/// of two-lane SSE2 arithmetic (no call, no register spills, half the instructions of two
+/// library calls), elsewhere the same operations lane by lane, so the results are the same
+/// bits on every IEEE-754 platform. Maximum error about 1 ulp (tested against `f64::exp`).
+/// If either argument is outside ±708 or NaN, both come from the platform's `f64::exp`.
+#[inline(always)]
+pub(crate) fn exp2(x0: f64, x1: f64) -> (f64, f64) {
+    if !(x0.abs() <= EXP_FAST && x1.abs() <= EXP_FAST) {
+        return (x0.exp(), x1.exp());
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only compute on
+        // values in registers.
+        unsafe {
+            let c = |v: f64| _mm_set1_pd(v);
+            let x = _mm_set_pd(x1, x0);
+            let t = _mm_add_pd(_mm_mul_pd(x, c(std::f64::consts::LOG2_E)), c(EXP_SHIFT));
+            let n = _mm_sub_pd(t, c(EXP_SHIFT));
+            let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(n, c(LN2_HI))), _mm_mul_pd(n, c(LN2_LO)));
+            let r2 = _mm_mul_pd(r, r);
+            let r4 = _mm_mul_pd(r2, r2);
+            let r8 = _mm_mul_pd(r4, r4);
+            let pair = |a: f64, b: f64| _mm_add_pd(c(a), _mm_mul_pd(c(b), r));
+            let k = &EXP_S;
+            let q0 = _mm_add_pd(pair(k[0], k[1]), _mm_mul_pd(pair(k[2], k[3]), r2));
+            let q1 = _mm_add_pd(pair(k[4], k[5]), _mm_mul_pd(pair(k[6], k[7]), r2));
+            let s = _mm_add_pd(_mm_add_pd(q0, _mm_mul_pd(q1, r4)), _mm_mul_pd(pair(k[8], k[9]), r8));
+            let p = _mm_add_pd(c(1.0), _mm_add_pd(r, _mm_mul_pd(r2, s)));
+            // 2^n: (n + 1023) << 52, with n the low bits of t
+            let n_int = _mm_sub_epi64(_mm_castpd_si128(t), _mm_castpd_si128(c(EXP_SHIFT)));
+            let two_n = _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n_int, _mm_set1_epi64x(1023))));
+            let e = _mm_mul_pd(p, two_n);
+            (_mm_cvtsd_f64(e), _mm_cvtsd_f64(_mm_unpackhi_pd(e, e)))
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        (exp_lane(x0), exp_lane(x1))
+    }
+}
+
+/// One lane of [`exp2`]'s fast path, the same operations in the same order (|x| ≤ 708).
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn exp_lane(x: f64) -> f64 {
+    let t = x * std::f64::consts::LOG2_E + EXP_SHIFT;
+    let n = t - EXP_SHIFT;
+    let r = (x - n * LN2_HI) - n * LN2_LO;
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    let k = &EXP_S;
+    let pair = |a: f64, b: f64| a + b * r;
+    let q0 = pair(k[0], k[1]) + pair(k[2], k[3]) * r2;
+    let q1 = pair(k[4], k[5]) + pair(k[6], k[7]) * r2;
+    let s = (q0 + q1 * r4) + pair(k[8], k[9]) * r8;
+    let p = 1.0 + (r + r2 * s);
+    let n_int = (t.to_bits() as i64).wrapping_sub(EXP_SHIFT.to_bits() as i64);
+    p * f64::from_bits(((n_int + 1023) as u64) << 52)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -147,6 +236,47 @@ mod tests {
             assert_eq!(q0.to_bits(), (a0 / b0).to_bits(), "{a0} / {b0}");
             assert_eq!(q1.to_bits(), (a1 / b1).to_bits(), "{a1} / {b1}");
         }
+    }
+
+    #[test]
+    fn exp2_hand_values_and_fallback() {
+        assert_eq!(exp2(0.0, -0.0), (1.0, 1.0));
+        let (e, two) = exp2(1.0, std::f64::consts::LN_2);
+        assert!(ulps(e, std::f64::consts::E) <= 1 && ulps(two, 2.0) <= 1);
+        for k in [-1, 1, 2, 10] {
+            let x = k as f64 * std::f64::consts::LN_2;
+            assert!((exp2(x, 0.0).0 / 2f64.powi(k) - 1.0).abs() < 3e-16, "{k}");
+        }
+        for x in [-708.0, -707.7, 707.7, 708.0] {
+            assert!(ulps(exp2(0.0, x).1, f64::exp(x)) <= 1, "{x}");
+        }
+        // outside ±708, NaN and infinities: the platform exp, for both lanes
+        assert_eq!(exp2(-800.0, 0.0), (0.0, 1.0));
+        assert_eq!(exp2(1.0, 710.0), (1f64.exp(), f64::INFINITY));
+        assert!(exp2(f64::NAN, 0.0).0.is_nan());
+        assert_eq!(exp2(f64::NEG_INFINITY, 0.0).0, 0.0);
+    }
+
+    #[test]
+    fn exp2_within_one_ulp_of_libm_and_lanes_independent() {
+        let mut worst = 0;
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(8);
+        // dense on the analytic plate's range [−17, 0], then the whole fast range
+        for i in 0..=200_000 {
+            let x = -17.0 * i as f64 / 200_000.0;
+            let y: f64 = rng.random_range(-708.0..708.0);
+            let (ex, ey) = exp2(x, y);
+            worst = worst.max(ulps(ex, x.exp())).max(ulps(ey, y.exp()));
+            // each lane is exactly the scalar computation, whatever the other lane holds
+            assert_eq!(ex.to_bits(), exp_lane(x).to_bits());
+            assert_eq!(ey.to_bits(), exp_lane(y).to_bits());
+            assert_eq!(exp2(y, x), (ey, ex));
+        }
+        for _ in 0..100_000 {
+            let x: f64 = rng.random_range(-1e-3..1e-3);
+            worst = worst.max(ulps(exp2(x, x).0, x.exp()));
+        }
+        assert!(worst <= 1, "worst {worst} ulp");
     }
 
     #[test]

@@ -181,6 +181,7 @@ impl HermiteComponent {
 
     /// The bracket after the bisection levels whose outcome is certain, or `None` when no
     /// certificate is available (see [`first_crossing`](Self::first_crossing)).
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // every negated test also rejects NaN
     fn skip_certain_levels(
         &self,
         lo: f64,
@@ -373,6 +374,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     fn first_crossing_is_first_root_bit_for_bit() {
         // Random steps of a falling or flying plate (positions of tens of metres, speeds up
         // to 60 m/s), levels placed so that the step crosses them, both directions, and

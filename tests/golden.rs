@@ -49,7 +49,7 @@ fn first_outcomes_digest_is_pinned() {
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
-        [0x51c2_0a24_ed8b_889f, 0xd4b6_2760_fffe_e94e],
+        [0x385e_0cb1_dd91_bfd7, 0x95c6_a16a_fb5f_41b2],
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }

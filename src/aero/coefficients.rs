@@ -1,5 +1,6 @@
 //! Normal-force and centre-of-pressure coefficients (PHYSICS.md §4, "Coefficients").
 
+use crate::elementary::exp2;
 use std::f64::consts::{FRAC_2_PI, PI};
 
 /// Coefficients at one flow condition.
@@ -79,8 +80,8 @@ impl CoefficientModel for AnalyticPlate {
         // tanh(kε) = (1 − a)/(1 + a) and tanh(kπ/2) = (1 − b)/(1 + b). The absolute error of
         // C_N stays below 4e-16 (tested against `tanh`); it is about twice as fast. The
         // factor C_N90/tanh(kπ/2) needs AR only, so it is ready before ε is.
-        let b = (-k * PI).exp();
-        let a = (-2.0 * k * epsilon).exp();
+        // a = e^{−2kε}, b = e^{−kπ} in one two-lane exponential
+        let (a, b) = exp2(-2.0 * k * epsilon, -k * PI);
         AeroCoefficients {
             normal: self.c_n90 * (1.0 + b) * (1.0 - a) / ((1.0 - b) * (1.0 + a)),
             centre_of_pressure: 0.25 * (1.0 - epsilon * FRAC_2_PI),
