@@ -175,21 +175,16 @@ impl HermiteComponent {
         let f = |tau: f64| sign * (self.value(tau) - level);
         let k = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0)?;
         let (lo, hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
-        let (lo, hi) = self.skip_certain_levels(lo, hi, level, sign, &f).unwrap_or((lo, hi));
-        Some(bisect_root(lo, hi, f))
+        Some(match self.skip_certain_levels(lo, hi, level, sign, &f) {
+            Some(guide) => bisect_guided(guide, f),
+            None => bisect_root(lo, hi, f),
+        })
     }
 
     /// The bracket after the bisection levels whose outcome is certain, or `None` when no
     /// certificate is available (see [`first_crossing`](Self::first_crossing)).
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // every negated test also rejects NaN
-    fn skip_certain_levels(
-        &self,
-        lo: f64,
-        hi: f64,
-        level: f64,
-        sign: f64,
-        f: &impl Fn(f64) -> f64,
-    ) -> Option<(f64, f64)> {
+    fn skip_certain_levels(&self, lo: f64, hi: f64, level: f64, sign: f64, f: &impl Fn(f64) -> f64) -> Option<Guide> {
         let eps = f64::EPSILON;
         let size = self.p0.abs() + (self.v0 * self.h).abs() + self.p1.abs() + (self.v1 * self.h).abs();
         // |computed f − exact f| ≤ noise anywhere in [0, 1] (the basis values are at most 1
@@ -218,7 +213,8 @@ impl HermiteComponent {
         for _ in 0..6 {
             let step = f(t) / (sign * self.slope(t));
             t = (t - step).clamp(lo, hi);
-            if !(step.abs() > 1e-17) {
+            // (a looser t only widens the margin below; it stays proven)
+            if !(step.abs() > 1e-13) {
                 break;
             }
         }
@@ -244,8 +240,65 @@ impl HermiteComponent {
         if !(gap > margin) || cell_lo < lo || cell_lo + w > hi {
             return None;
         }
-        Some((cell_lo, cell_lo + w))
+        Some(Guide {
+            lo: cell_lo,
+            hi: cell_lo + w,
+            root: t,
+            margin,
+        })
     }
+}
+
+/// A bracket reached by certain bisection levels, with the root estimate and the distance
+/// beyond which a midpoint's sign is certain (see [`HermiteComponent::first_crossing`]).
+#[derive(Debug, Clone, Copy)]
+struct Guide {
+    lo: f64,
+    hi: f64,
+    root: f64,
+    margin: f64,
+}
+
+/// [`bisect_root`] from a [`Guide`]: a level whose midpoint lies farther than the margin from
+/// the root estimate is decided by that comparison (it is what evaluating would give), the
+/// others are evaluated two levels at a time as in `bisect_root`. Bit for bit `bisect_root`.
+#[inline]
+fn bisect_guided(guide: Guide, f: impl Fn(f64) -> f64) -> f64 {
+    let Guide {
+        mut lo,
+        mut hi,
+        root,
+        margin,
+    } = guide;
+    while hi - lo >= 1e-15 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if (mid - root).abs() > margin {
+            // f(mid) ≤ 0 exactly when mid lies beyond the root
+            if mid > root {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+            continue;
+        }
+        let (left, right) = (0.5 * (lo + mid), 0.5 * (mid + hi));
+        let (f_mid, f_left, f_right) = (f(mid), f(left), f(right));
+        let below = f_mid <= 0.0;
+        hi = if below { mid } else { hi };
+        lo = if below { lo } else { mid };
+        let (next, f_next) = if below { (left, f_left) } else { (right, f_right) };
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN widths stop, as in the loop condition
+        if !(hi - lo >= 1e-15) || next <= lo || next >= hi {
+            break;
+        }
+        let below = f_next <= 0.0;
+        hi = if below { next } else { hi };
+        lo = if below { lo } else { next };
+    }
+    0.5 * (lo + hi)
 }
 
 /// First root in (0, 1] of a function with `f(0) > 0` and `f(1) <= 0`: the first of
