@@ -1,12 +1,16 @@
 //! Elementary functions written out in IEEE-754 arithmetic for the flight loop.
 //!
 //! [`atan2_first_quadrant`] replaces the platform `atan` for the angle of attack ε and the
-//! tilt γ: it is inlined into the derivative (no call, no register spills), shorter in
-//! latency than the libm routine, and made of additions, multiplications and one division
-//! only, so its results are the same on every platform that follows IEEE-754 double
-//! precision with round-to-nearest (no fused multiply-add is used). [`div2`] does two
-//! independent divisions in one two-lane instruction: the divider is the resource the
-//! flight loop competes for most.
+//! tilt γ, and [`exp2`] the platform `exp` in the analytic C_N (both exponentials at once, in
+//! the two lanes of an SSE2 register). They are inlined into the derivative (no call, no
+//! register spills around it) and made of additions, multiplications, one division (atan)
+//! and exact bit operations (exp) only, so their results are the same on every platform that
+//! follows IEEE-754 double precision with round-to-nearest (no fused multiply-add is used).
+//! [`div2`] does two independent divisions in one two-lane instruction: the divider is the
+//! resource the flight loop competes for most.
+//!
+//! The polynomial coefficients come from Chebyshev fits computed once in 60-digit
+//! arithmetic (mpmath); the tests compare every function with libm, not with itself.
 
 use std::f64::consts::FRAC_PI_4;
 
@@ -34,8 +38,9 @@ const ATAN_Q: [f64; 11] = [
 ///
 /// The quadrant is split at π/8 and 3π/8; inside each sector the angle is θ₀ + atan(u) with
 /// u = a/b, (a − b)/(a + b) or −b/a (|u| ≤ tan(π/8)), and atan(u) = u + u z Q(z), z = u²,
-/// with Q evaluated by Estrin's scheme. Maximum error about 1.5 ulp (tested against
-/// `f64::atan2` on a dense grid and at random points). NaN in, NaN out.
+/// with Q evaluated by Estrin's scheme. Within 2 ulp of `f64::atan2` (tested on a dense
+/// grid and at random points). NaN in, NaN out. The sector is chosen by a branch: a
+/// branch-free form (sector flags as 0/1 factors) was measured slower in the flight loop.
 #[inline(always)]
 pub(crate) fn atan2_first_quadrant(a: f64, b: f64) -> f64 {
     let low = a <= b * TAN_PI_8; // θ ≤ π/8

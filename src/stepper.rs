@@ -259,9 +259,10 @@ struct Guide {
     margin: f64,
 }
 
-/// [`bisect_root`] from a [`Guide`]: a level whose midpoint lies farther than the margin from
-/// the root estimate is decided by that comparison (it is what evaluating would give), the
-/// others are evaluated two levels at a time as in `bisect_root`. Bit for bit `bisect_root`.
+/// Bisection from a [`Guide`]: a level whose midpoint lies farther than the margin from the
+/// root estimate is decided by that comparison (it is what evaluating would give), the others
+/// are evaluated two levels at a time (see [`bisect_root`], which is this with an infinite
+/// margin). Bit for bit the one-level loop.
 #[inline]
 fn bisect_guided(guide: Guide, f: impl Fn(f64) -> f64) -> f64 {
     let Guide {
@@ -318,29 +319,17 @@ pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
 /// so the three evaluations overlap instead of forming one long chain. The brackets, the
 /// evaluation points and the result are bit for bit those of one level at a time (tested).
 #[inline]
-pub fn bisect_root(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
-    while hi - lo >= 1e-15 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        let (left, right) = (0.5 * (lo + mid), 0.5 * (mid + hi));
-        let (f_mid, f_left, f_right) = (f(mid), f(left), f(right));
-        // the sign of f is data, not a predictable pattern: select, do not branch
-        let below = f_mid <= 0.0;
-        hi = if below { mid } else { hi };
-        lo = if below { lo } else { mid };
-        let (next, f_next) = if below { (left, f_left) } else { (right, f_right) };
-        // second level, with the same stopping rules as the first
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN widths stop, as in the loop condition
-        if !(hi - lo >= 1e-15) || next <= lo || next >= hi {
-            break;
-        }
-        let below = f_next <= 0.0;
-        hi = if below { next } else { hi };
-        lo = if below { lo } else { next };
-    }
-    0.5 * (lo + hi)
+pub fn bisect_root(lo: f64, hi: f64, f: impl Fn(f64) -> f64) -> f64 {
+    // with an infinite margin no level is certain: every level is evaluated
+    bisect_guided(
+        Guide {
+            lo,
+            hi,
+            root: 0.0,
+            margin: f64::INFINITY,
+        },
+        f,
+    )
 }
 
 #[cfg(test)]

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# A/B comparison of the working tree against an earlier commit, in one binary.
+#
+#   benches/ab_compare.sh <old-commit> [rounds]
+#
+# Builds a throw-away harness under target/ab/ that depends on both versions of the crate
+# (the old one from a git worktree, renamed), then alternates old and new 40 times (or
+# [rounds]) for each workload and prints the minimum and median of each and the ratio of the
+# minima (> 1: the working tree is faster). Alternating in one process, pinned to one CPU,
+# cancels most of the drift of a shared machine, which moves criterion's medians by 10-20 %
+# between runs here. Workloads: the 0° roof-panel flight at h = 0.05 s and 0.005 s, the same
+# with recording planes at 20 and 30 m, and the 0° Kordi Monte Carlo (2000 flights, 1 thread).
+set -euo pipefail
+old=${1:?usage: benches/ab_compare.sh <old-commit> [rounds]}
+rounds=${2:-40}
+root=$(git rev-parse --show-toplevel)
+work="$root/target/ab"
+rm -rf "$work/old" "$work/harness"
+mkdir -p "$work/harness/src"
+git -C "$root" worktree remove --force "$work/old" 2>/dev/null || true
+git -C "$root" worktree add --detach --force "$work/old" "$old" >/dev/null
+# the two copies need different versions to live in one dependency graph
+sed -i '0,/^version = .*/s//version = "0.0.0-ab"/' "$work/old/Cargo.toml"
+cat > "$work/harness/Cargo.toml" <<TOML
+[package]
+name = "ab"
+version = "0.0.0"
+edition = "2021"
+publish = false
+[workspace]
+[dependencies]
+new = { path = "$root", package = "windborne" }
+old = { path = "$work/old", package = "windborne" }
+[profile.release]
+opt-level = 3
+TOML
+cat > "$work/harness/src/main.rs" <<'RS'
+use std::hint::black_box;
+use std::time::Instant;
+macro_rules! suite {
+    ($m:ident) => {
+        mod $m {
+            use std::hint::black_box;
+            use $m::montecarlo::MonteCarlo;
+            use $m::prelude::*;
+            use $m::scenario::{kordi_scenario, start_state};
+            pub struct S(Simulation, Simulation, Simulation, MonteCarlo);
+            pub fn setup() -> S {
+                let b = |h: f64| Simulation::builder().initial_state(start_state(0.0)).wind_speed(56.0).time_step(h);
+                S(
+                    b(0.05).build().unwrap(),
+                    b(0.005).build().unwrap(),
+                    b(0.05).record_planes(&[20.0, 30.0]).build().unwrap(),
+                    MonteCarlo::builder(kordi_scenario(0.0).unwrap()).flights(2000).seed(1).threads(1).build().unwrap(),
+                )
+            }
+            pub fn run(s: &S, which: usize) {
+                let fly = |sim: &Simulation, n: usize| {
+                    for _ in 0..n {
+                        black_box(sim.clone().run_to_contact().unwrap());
+                    }
+                };
+                match which {
+                    0 => fly(&s.0, 200),
+                    1 => fly(&s.1, 20),
+                    2 => fly(&s.2, 200),
+                    _ => {
+                        black_box(s.3.run_summary().unwrap());
+                    }
+                }
+            }
+        }
+    };
+}
+suite!(old);
+suite!(new);
+fn main() {
+    let rounds: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(40);
+    let (so, sn) = (old::setup(), new::setup());
+    let names = ["single h=0.05 (us)", "single h=0.005 (us)", "single+planes (us)", "MC 1 thread (flights/s)"];
+    let per = [200.0, 20.0, 200.0, 2000.0];
+    for w in 0..4 {
+        let (mut to, mut tn) = (vec![], vec![]);
+        for _ in 0..rounds {
+            let t = Instant::now();
+            old::run(&so, w);
+            to.push(t.elapsed().as_secs_f64() / per[w]);
+            let t = Instant::now();
+            new::run(&sn, w);
+            tn.push(t.elapsed().as_secs_f64() / per[w]);
+        }
+        to.sort_by(f64::total_cmp);
+        tn.sort_by(f64::total_cmp);
+        let f = |v: f64| if w == 3 { 1.0 / v } else { v * 1e6 };
+        println!(
+            "{:26} old min {:9.2} med {:9.2} | new min {:9.2} med {:9.2} | ratio(min) {:.3}",
+            names[w], f(to[0]), f(to[rounds / 2]), f(tn[0]), f(tn[rounds / 2]), to[0] / tn[0]
+        );
+    }
+    black_box(());
+}
+RS
+(cd "$work/harness" && cargo build --release -q)
+pin=""
+if command -v taskset >/dev/null; then pin="taskset -c $(($(nproc) - 1))"; fi
+$pin "$work/harness/target/release/ab" "$rounds"
+git -C "$root" worktree remove --force "$work/old"
