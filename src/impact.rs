@@ -124,14 +124,27 @@ pub struct Impact {
     pub facade_passes: Vec<FacadePass>,
 }
 
+impl Contact {
+    /// Speed |v| (m/s), momentum m|v| (kg m/s) and kinetic energy of `plate` at this contact:
+    /// the one derivation shared by [`Impact`] and the Monte Carlo outcomes.
+    pub(crate) fn severity(&self, plate: &Plate) -> (f64, f64, KineticEnergy) {
+        let speed = self.velocity.length();
+        (
+            speed,
+            plate.mass() * speed,
+            KineticEnergy::of(plate, self.velocity, self.angular_velocity),
+        )
+    }
+}
+
 impl Impact {
     /// Builds the report for `plate` from a contact and the crossings.
     pub fn new(plate: &Plate, contact: Contact, crossings: Vec<PlaneCrossing>, facade_passes: Vec<FacadePass>) -> Self {
-        let speed = contact.velocity.length();
+        let (speed, momentum, kinetic_energy) = contact.severity(plate);
         Self {
             speed,
-            momentum: plate.mass() * speed,
-            kinetic_energy: KineticEnergy::of(plate, contact.velocity, contact.angular_velocity),
+            momentum,
+            kinetic_energy,
             contact,
             crossings,
             facade_passes,

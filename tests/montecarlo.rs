@@ -187,6 +187,12 @@ fn bad_scenario_input_is_a_typed_error() {
         other => panic!("expected InvalidParameter, got {other:?}"),
     };
     assert_eq!(name(MonteCarlo::builder(sc.clone()).flights(0).build()), "flights");
+    // a scenario's flight count is a suggestion: the builder's count replaces it
+    let mut none = sc.clone();
+    none.flights = 0;
+    assert!(matches!(none.validate(), Err(Error::InvalidParameter { name: "scenario.flights", .. })));
+    assert_eq!(name(MonteCarlo::builder(none.clone()).build()), "flights");
+    assert_eq!(MonteCarlo::builder(none).flights(10).build().unwrap().flights(), 10);
     let mut s = sc.clone();
     s.wind_speed = WindSpeedSpec::Fixed(f64::NAN);
     assert_eq!(name(MonteCarlo::builder(s.clone()).build()), "wind_speed.fixed");

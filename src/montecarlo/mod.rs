@@ -17,7 +17,7 @@ pub use summary::{ChunkSummary, QuantityMoments, Summary, SummaryStats, Tally};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::error::{Error, Result};
 use crate::gust::GustSpec;
-use crate::impact::{Contact, KineticEnergy, Surface};
+use crate::impact::{Contact, Surface};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
 use crate::simulation::Simulation;
@@ -191,7 +191,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
                 reason: "must be >= 1",
             });
         }
-        m.scenario.validate()?;
+        // the engine's own count replaces the scenario's suggestion, so that is not checked
+        m.scenario.validate_flight_parts()?;
         m.wind_speed.validate()?;
         m.simulation()?;
         Ok(m)
@@ -339,8 +340,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     }
 
     fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, v_h: f64, c: Contact) -> FlightOutcome {
-        let plate = sim.model().plate();
-        let speed = c.velocity.length();
+        let (speed, momentum, kinetic_energy) = c.severity(sim.model().plate());
         FlightOutcome {
             index,
             wind_speed: v_h,
@@ -353,8 +353,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             angular_velocity: c.angular_velocity,
             v_mag: speed / v_h,
             v_x: c.velocity.x / v_h,
-            momentum: plate.mass() * speed,
-            kinetic_energy: KineticEnergy::of(plate, c.velocity, c.angular_velocity),
+            momentum,
+            kinetic_energy,
             crossings: sim.crossings().iter().flatten().copied().collect(),
             facade_passes: sim.facade_passes().to_vec(),
         }

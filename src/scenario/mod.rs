@@ -81,10 +81,7 @@ impl Default for Scenario {
 impl Scenario {
     /// Checks every part; the simulation builder checks the rest when a flight is built.
     pub fn validate(&self) -> Result<()> {
-        self.wind_speed.validate()?;
-        self.gust.validate()?;
-        non_negative("scenario.flight_wind_ratio", self.flight_wind_ratio)?;
-        positive("scenario.time_step", self.time_step)?;
+        self.validate_flight_parts()?;
         if self.flights == 0 {
             return Err(Error::InvalidParameter {
                 name: "scenario.flights",
@@ -92,6 +89,15 @@ impl Scenario {
                 reason: "must be >= 1",
             });
         }
+        Ok(())
+    }
+
+    /// Everything but the suggested flight count (which a Monte Carlo builder may override).
+    pub(crate) fn validate_flight_parts(&self) -> Result<()> {
+        self.wind_speed.validate()?;
+        self.gust.validate()?;
+        non_negative("scenario.flight_wind_ratio", self.flight_wind_ratio)?;
+        positive("scenario.time_step", self.time_step)?;
         Ok(())
     }
 }
