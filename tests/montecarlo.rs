@@ -190,7 +190,13 @@ fn bad_scenario_input_is_a_typed_error() {
     // a scenario's flight count is a suggestion: the builder's count replaces it
     let mut none = sc.clone();
     none.flights = 0;
-    assert!(matches!(none.validate(), Err(Error::InvalidParameter { name: "scenario.flights", .. })));
+    assert!(matches!(
+        none.validate(),
+        Err(Error::InvalidParameter {
+            name: "scenario.flights",
+            ..
+        })
+    ));
     assert_eq!(name(MonteCarlo::builder(none.clone()).build()), "flights");
     assert_eq!(MonteCarlo::builder(none).flights(10).build().unwrap().flights(), 10);
     let mut s = sc.clone();
