@@ -136,8 +136,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
         self.inner.chunk_size = n;
         self
     }
-    /// Runs on a dedicated rayon pool of `n` threads (default: the global pool). Results do
-    /// not depend on it. Ignored without the `parallel` feature.
+    /// Runs on a dedicated rayon pool of `n` threads (default: the global pool); `n` = 1 runs
+    /// on the calling thread without a pool (for callers that parallelise themselves).
+    /// Results do not depend on it. Ignored without the `parallel` feature.
     pub fn threads(mut self, n: usize) -> Self {
         self.inner.threads = Some(n);
         self
@@ -370,26 +371,25 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     ) -> Result<()> {
         let proto = self.simulation()?;
         #[cfg(feature = "parallel")]
-        {
+        if self.threads != Some(1) {
             use rayon::prelude::*;
             let start = range.start;
             (0..(range.end - range.start) as usize)
                 .into_par_iter()
                 .map_init(|| proto.clone(), |sim, k| fill(sim, start + k as u64))
                 .collect_into_vec(out);
+            return Ok(());
         }
-        #[cfg(not(feature = "parallel"))]
-        {
-            let mut sim = proto;
-            out.clear();
-            out.extend(range.map(|i| fill(&mut sim, i)));
-        }
+        // one thread (or no `parallel` feature): on the calling thread, no pool
+        let mut sim = proto;
+        out.clear();
+        out.extend(range.map(|i| fill(&mut sim, i)));
         Ok(())
     }
 
     fn in_pool<T: Send>(&self, f: impl FnOnce() -> T + Send) -> Result<T> {
         #[cfg(feature = "parallel")]
-        if let Some(n) = self.threads {
+        if let Some(n) = self.threads.filter(|&n| n > 1) {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
