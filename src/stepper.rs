@@ -228,7 +228,7 @@ impl HermiteComponent {
         // on the bracket; all must be farther than the margin from t. Cells of the grid are
         // exact binary fractions, so the bracket equals the one bisection would reach.
         let mut w = hi - lo;
-        while w * 0.5 > 64.0 * margin && w * 0.5 >= 2e-15 {
+        while w * 0.5 > 16.0 * margin && w * 0.5 >= 2e-15 {
             w *= 0.5;
         }
         if w == hi - lo {

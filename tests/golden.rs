@@ -49,7 +49,7 @@ fn first_outcomes_digest_is_pinned() {
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
-        [0x385e_0cb1_dd91_bfd7, 0x95c6_a16a_fb5f_41b2],
+        [0x4104_b844_e6f2_755d, 0xc1af_2a42_03c5_5e45],
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }

@@ -67,7 +67,7 @@ pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3,
     let l = plate.damping_lengths();
     let w = omega.length();
     let q = 0.5 * air_density * plate.area();
-    c_dm * q * (DVec3::splat(speed) + l * (0.5 * w)) * l * l * omega
+    c_dm * q * l * l * (DVec3::splat(speed) + l * (0.5 * w)) * omega
 }
 
 /// All aerodynamic loads for a body-axis relative velocity `u_body` (plate minus air) and
@@ -131,9 +131,10 @@ pub(crate) fn body_loads_scaled<C: CoefficientModel + ?Sized>(
     // Magnitudes from U_p itself.
     let u_body = u_scaled * scale;
     let (ux, uy, uz) = (u_body.x, u_body.y, u_body.z);
-    let s2 = uy * uy + uz * uz;
-    let v2 = ux * ux + s2;
-    let n = plate.l_z() * uy.abs() + plate.l_y() * uz.abs();
+    let scale2 = scale * scale;
+    let s2 = s2_dir * scale2;
+    let v2 = (u_scaled.x * u_scaled.x + s2_dir) * scale2;
+    let n = (plate.l_z() * ay + plate.l_y() * az) * scale;
     let in_plane = s2 > 0.0 && n > 0.0;
     // U̇_p = −ω × U_p; P = s² sgn(u_X) u̇_X − |u_X| (u_Y u̇_Y + u_Z u̇_Z) = ε̇ s V².
     let du = u_body.cross(omega);
