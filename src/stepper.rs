@@ -316,8 +316,9 @@ pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
 ///
 /// Plain bisection, computed two levels at a time: with the midpoint m, both candidate
 /// midpoints of the next level, ½(lo + m) and ½(m + hi), are evaluated together with f(m),
-/// so the three evaluations overlap instead of forming one long chain. The brackets, the
-/// evaluation points and the result are bit for bit those of one level at a time (tested).
+/// so the three evaluations overlap instead of forming one long chain (one of the two
+/// candidates is not needed: 3 evaluations per 2 levels). The brackets and the result are bit
+/// for bit those of one level at a time (tested), so `f` must be a pure function.
 #[inline]
 pub fn bisect_root(lo: f64, hi: f64, f: impl Fn(f64) -> f64) -> f64 {
     // with an infinite margin no level is certain: every level is evaluated
