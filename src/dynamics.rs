@@ -97,25 +97,12 @@ impl<C: CoefficientModel> FlightModel<C> {
     /// Aerodynamic loads (body axes) at `state` in the global wind `wind` (m/s).
     #[inline]
     pub fn loads(&self, state: &RigidState, wind: DVec3) -> BodyLoads {
-        let (u_scaled, n2, _) = to_body_frame(state.orientation, state.velocity - wind);
-        body_loads_scaled(
-            &self.plate,
-            &self.environment,
-            &self.aero,
-            &self.coefficients,
-            u_scaled,
-            n2,
-            state.angular_velocity,
-        )
-        .0
+        self.loads_and_frame(state, wind).0
     }
 
-    /// Right-hand side f(s) in the global wind `wind` (m/s):
-    /// ẋ = v; m v̇ = q̂ F_p q̂⁻¹ − m g y; q̇ = ½ q̂ ⊗ (0, ω); I ω̇ = M_p − ω × (I ω),
-    /// with q̂ = q/|q| used everywhere.
+    /// The loads at `state`, with 1/|q|² and |q|² X_p (global) from the same rotation.
     #[inline(always)]
-    pub fn derivative(&self, state: &RigidState, wind: DVec3) -> StateDerivative {
-        let w = state.angular_velocity;
+    fn loads_and_frame(&self, state: &RigidState, wind: DVec3) -> (BodyLoads, f64, DVec3) {
         let (u_scaled, n2, normal_scaled) = to_body_frame(state.orientation, state.velocity - wind);
         let (loads, inv_n2) = body_loads_scaled(
             &self.plate,
@@ -124,8 +111,18 @@ impl<C: CoefficientModel> FlightModel<C> {
             &self.coefficients,
             u_scaled,
             n2,
-            w,
+            state.angular_velocity,
         );
+        (loads, inv_n2, normal_scaled)
+    }
+
+    /// Right-hand side f(s) in the global wind `wind` (m/s):
+    /// ẋ = v; m v̇ = q̂ F_p q̂⁻¹ − m g y; q̇ = ½ q̂ ⊗ (0, ω); I ω̇ = M_p − ω × (I ω),
+    /// with q̂ = q/|q| used everywhere.
+    #[inline(always)]
+    pub fn derivative(&self, state: &RigidState, wind: DVec3) -> StateDerivative {
+        let w = state.angular_velocity;
+        let (loads, inv_n2, normal_scaled) = self.loads_and_frame(state, wind);
         let normal = normal_scaled * inv_n2;
         // q̂ F_p q̂⁻¹ = F_X X_p(global); 1/m and 1/I are precomputed.
         let accel = normal * self.inverse_mass * loads.normal_force - DVec3::new(0.0, self.environment.gravity, 0.0);
