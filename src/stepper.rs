@@ -173,18 +173,18 @@ impl HermiteComponent {
     /// evaluated exactly as [`bisect_root`] does. Without a certificate it is plain bisection.
     pub fn first_crossing(&self, level: f64, sign: f64) -> Option<f64> {
         let f = |tau: f64| sign * (self.value(tau) - level);
-        let k = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0)?;
-        let (lo, hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
-        Some(match self.skip_certain_levels(lo, hi, level, sign, &f) {
+        let bracket = first_bracket(&f)?;
+        Some(match self.skip_certain_levels(bracket, level, sign, &f) {
             Some(guide) => bisect_guided(guide, f),
-            None => bisect_root(lo, hi, f),
+            None => bisect_root(bracket.lo, bracket.hi, f),
         })
     }
 
     /// The bracket after the bisection levels whose outcome is certain, or `None` when no
     /// certificate is available (see [`first_crossing`](Self::first_crossing)).
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // every negated test also rejects NaN
-    fn skip_certain_levels(&self, lo: f64, hi: f64, level: f64, sign: f64, f: &impl Fn(f64) -> f64) -> Option<Guide> {
+    fn skip_certain_levels(&self, bracket: Bracket, level: f64, sign: f64, f: &impl Fn(f64) -> f64) -> Option<Guide> {
+        let Bracket { lo, hi, f_lo, f_hi } = bracket;
         let eps = f64::EPSILON;
         let size = self.p0.abs() + (self.v0 * self.h).abs() + self.p1.abs() + (self.v1 * self.h).abs();
         // |computed f − exact f| ≤ noise anywhere in [0, 1] (the basis values are at most 1
@@ -205,7 +205,8 @@ impl HermiteComponent {
             return None;
         }
         // Newton from the secant point, kept inside the bracket
-        let (f_lo, f_hi) = (f(lo), f(hi));
+        // f(hi), and f(lo) but for the first eighth, come from the scan
+        let f_lo = f_lo.unwrap_or_else(|| f(lo));
         if !(f_lo > 0.0 && f_hi <= 0.0) {
             return None;
         }
@@ -307,8 +308,36 @@ fn bisect_guided(guide: Guide, f: impl Fn(f64) -> f64) -> f64 {
 /// Returns the midpoint of the final bracket, or `None` if no k/8 has f ≤ 0.
 #[inline]
 pub fn first_root(f: impl Fn(f64) -> f64) -> Option<f64> {
-    let k = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0)?;
-    Some(bisect_root((k - 1) as f64 / 8.0, k as f64 / 8.0, f))
+    let b = first_bracket(&f)?;
+    Some(bisect_root(b.lo, b.hi, f))
+}
+
+/// The first eighth [(k−1)/8, k/8] whose right end has f ≤ 0, with the values of f the scan
+/// computed there (`f_lo` is `None` for k = 1: f(0) is not evaluated).
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    lo: f64,
+    hi: f64,
+    f_lo: Option<f64>,
+    f_hi: f64,
+}
+
+#[inline]
+fn first_bracket(f: &impl Fn(f64) -> f64) -> Option<Bracket> {
+    let mut f_lo = None;
+    for k in 1..=8 {
+        let f_hi = f(k as f64 / 8.0);
+        if f_hi <= 0.0 {
+            return Some(Bracket {
+                lo: (k - 1) as f64 / 8.0,
+                hi: k as f64 / 8.0,
+                f_lo,
+                f_hi,
+            });
+        }
+        f_lo = Some(f_hi);
+    }
+    None
 }
 
 /// Bisection of a bracket with `f(lo) > 0 >= f(hi)` to |Δτ| < 1e-15; returns the midpoint of
@@ -454,10 +483,9 @@ mod tests {
                     want.map(f64::to_bits),
                     "case {case}: {c:?} {level} {sign}"
                 );
-                if let Some(k) = (1..=8).find(|&k| f(k as f64 / 8.0) <= 0.0) {
-                    let (lo, hi) = ((k - 1) as f64 / 8.0, k as f64 / 8.0);
+                if let Some(b) = first_bracket(&f) {
                     total += 1;
-                    skipped += usize::from(c.skip_certain_levels(lo, hi, level, sign, &f).is_some());
+                    skipped += usize::from(c.skip_certain_levels(b, level, sign, &f).is_some());
                 }
             }
         }
