@@ -1,8 +1,9 @@
 //! The state derivative of PHYSICS.md §2: Newton–Euler with quaternion kinematics.
 
-use crate::aero::loads::body_loads_scaled;
+use crate::aero::loads::{body_loads_scaled, LaneLoads};
 use crate::aero::{BodyLoads, CoefficientModel};
 use crate::environment::{AeroOptions, Environment};
+use crate::lanes::{Lane, LaneState, Q4, V3};
 use crate::plate::Plate;
 use crate::state::RigidState;
 use glam::{DQuat, DVec3};
@@ -51,15 +52,16 @@ pub struct FlightModel<C> {
 /// |q|²: returns (|q|² q̂⁻¹ d q̂, |q|², |q|² X_p in global axes). The matrix |q|² R(q̂) needs
 /// products of q only.
 #[inline(always)]
-fn to_body_frame(q: DQuat, d: DVec3) -> (DVec3, f64, DVec3) {
+fn to_body_frame<T: Lane>(q: Q4<T>, d: V3<T>) -> (V3<T>, T, V3<T>) {
     let (w, x, y, z) = (q.w, q.x, q.y, q.z);
     let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
     let (xy, xz, yz, wx, wy, wz) = (x * y, x * z, y * z, w * x, w * y, w * z);
+    let two = T::splat(2.0);
     // |q|² R(q̂), column by column
-    let c0 = DVec3::new(ww + xx - yy - zz, 2.0 * (xy + wz), 2.0 * (xz - wy));
-    let c1 = DVec3::new(2.0 * (xy - wz), ww - xx + yy - zz, 2.0 * (yz + wx));
-    let c2 = DVec3::new(2.0 * (xz + wy), 2.0 * (yz - wx), ww - xx - yy + zz);
-    (DVec3::new(c0.dot(d), c1.dot(d), c2.dot(d)), q.length_squared(), c0)
+    let c0 = V3::new(ww + xx - yy - zz, two * (xy + wz), two * (xz - wy));
+    let c1 = V3::new(two * (xy - wz), ww - xx + yy - zz, two * (yz + wx));
+    let c2 = V3::new(two * (xz + wy), two * (yz - wx), ww - xx - yy + zz);
+    (V3::new(c0.dot(d), c1.dot(d), c2.dot(d)), q.length_squared(), c0)
 }
 
 impl<C: CoefficientModel> FlightModel<C> {
@@ -97,12 +99,19 @@ impl<C: CoefficientModel> FlightModel<C> {
     /// Aerodynamic loads (body axes) at `state` in the global wind `wind` (m/s).
     #[inline]
     pub fn loads(&self, state: &RigidState, wind: DVec3) -> BodyLoads {
-        self.loads_and_frame(state, wind).0
+        let s = LaneState::from(state);
+        let l = self.loads_and_frame(&s, wind.into()).0;
+        BodyLoads {
+            normal_force: l.normal_force,
+            moment: l.moment.into(),
+            c_n: l.c_n,
+            delta_c_n: l.delta_c_n,
+        }
     }
 
     /// The loads at `state`, with 1/|q|² and |q|² X_p (global) from the same rotation.
     #[inline(always)]
-    fn loads_and_frame(&self, state: &RigidState, wind: DVec3) -> (BodyLoads, f64, DVec3) {
+    fn loads_and_frame<T: Lane>(&self, state: &LaneState<T>, wind: V3<T>) -> (LaneLoads<T>, T, V3<T>) {
         let (u_scaled, n2, normal_scaled) = to_body_frame(state.orientation, state.velocity - wind);
         let (loads, inv_n2) = body_loads_scaled(
             &self.plate,
@@ -121,16 +130,35 @@ impl<C: CoefficientModel> FlightModel<C> {
     /// with q̂ = q/|q| used everywhere.
     #[inline(always)]
     pub fn derivative(&self, state: &RigidState, wind: DVec3) -> StateDerivative {
+        let d = self.derivative_lanes(&LaneState::from(state), wind.into());
+        StateDerivative {
+            position: d.position.into(),
+            velocity: d.velocity.into(),
+            orientation: d.orientation.into(),
+            angular_velocity: d.angular_velocity.into(),
+        }
+    }
+
+    /// [`derivative`](Self::derivative) over lanes (one flight or two side by side).
+    #[inline(always)]
+    pub(crate) fn derivative_lanes<T: Lane>(&self, state: &LaneState<T>, wind: V3<T>) -> LaneState<T> {
         let w = state.angular_velocity;
+        let zero = T::splat(0.0);
         let (loads, inv_n2, normal_scaled) = self.loads_and_frame(state, wind);
         let normal = normal_scaled * inv_n2;
         // q̂ F_p q̂⁻¹ = F_X X_p(global); 1/m and 1/I are precomputed.
-        let accel = normal * self.inverse_mass * loads.normal_force - DVec3::new(0.0, self.environment.gravity, 0.0);
+        let accel = normal * T::splat(self.inverse_mass) * loads.normal_force
+            - V3::new(zero, T::splat(self.environment.gravity), zero);
         let q = state.orientation * inv_n2.sqrt();
-        let q_dot = q * DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * 0.5;
-        let iw = self.inertia * w;
-        let w_dot = (loads.moment - w.cross(iw)) * self.inverse_inertia;
-        StateDerivative {
+        let q_dot = q.mul_quat(Q4 {
+            x: w.x,
+            y: w.y,
+            z: w.z,
+            w: zero,
+        }) * T::splat(0.5);
+        let iw = V3::splat(self.inertia).mul_elem(w);
+        let w_dot = (loads.moment - w.cross(iw)).mul_elem(V3::splat(self.inverse_inertia));
+        LaneState {
             position: state.velocity,
             velocity: accel,
             orientation: q_dot,

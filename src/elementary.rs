@@ -15,12 +15,12 @@
 use std::f64::consts::FRAC_PI_4;
 
 /// tan(π/8) = √2 − 1, the sector boundary of the argument reduction.
-const TAN_PI_8: f64 = std::f64::consts::SQRT_2 - 1.0;
+pub(crate) const TAN_PI_8: f64 = std::f64::consts::SQRT_2 - 1.0;
 
 /// Q(z) ≈ (atan(√z)/√z − 1)/z on 0 ≤ z ≤ tan²(π/8), coefficients of z⁰…z¹⁰, from a
 /// Chebyshev fit in 60-digit arithmetic (mpmath `chebyfit`, 11 terms); the fit's error in
 /// u z Q(u²) is below 5e-18 |u|.
-const ATAN_Q: [f64; 11] = [
+pub(crate) const ATAN_Q: [f64; 11] = [
     -0.3333333333333333,
     0.1999999999999552,
     -0.14285714284666542,
@@ -52,22 +52,7 @@ pub(crate) fn atan2_first_quadrant(a: f64, b: f64) -> f64 {
     } else {
         (a - b, a + b, FRAC_PI_4)
     };
-    let u = num / den;
-    let z = u * u;
-    let z2 = z * z;
-    let z4 = z2 * z2;
-    let z8 = z4 * z4;
-    let c = &ATAN_Q;
-    let p0 = c[0] + c[1] * z;
-    let p1 = c[2] + c[3] * z;
-    let p2 = c[4] + c[5] * z;
-    let p3 = c[6] + c[7] * z;
-    let p4 = c[8] + c[9] * z;
-    let q0 = p0 + p1 * z2;
-    let q1 = p2 + p3 * z2;
-    let q2 = p4 + c[10] * z2;
-    let poly = (q0 + q1 * z4) + q2 * z8;
-    base + (u + (u * z) * poly)
+    crate::lanes::atan_reduced(num / den, base)
 }
 
 /// (a₀/b₀, a₁/b₁). On x86-64 one two-lane SSE2 division (`divpd`), elsewhere two scalar
@@ -114,7 +99,7 @@ const EXP_SHIFT: f64 = 6_755_399_441_055_744.0;
 const LN2_HI: f64 = f64::from_bits(0x3FE6_2E42_FEE0_0000);
 const LN2_LO: f64 = f64::from_bits(0x3DEA_39EF_3579_3C76);
 /// Arguments up to this size take the fast path (2^n stays a normal number).
-const EXP_FAST: f64 = 708.0;
+pub(crate) const EXP_FAST: f64 = 708.0;
 
 /// (e^x₀, e^x₁). For |x| ≤ 708 (every argument the analytic plate produces, −17 ≤ x ≤ 0):
 /// x = n ln2 + r with n = round(x/ln2) (Cody–Waite, ln2 in two parts), e^r = 1 + r + r² S(r)
@@ -130,28 +115,11 @@ pub(crate) fn exp2(x0: f64, x1: f64) -> (f64, f64) {
     }
     #[cfg(target_arch = "x86_64")]
     {
-        use std::arch::x86_64::*;
-        // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only compute on
-        // values in registers.
+        use std::arch::x86_64::{_mm_cvtsd_f64, _mm_set_pd, _mm_unpackhi_pd};
+        // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only move values
+        // between registers.
         unsafe {
-            let c = |v: f64| _mm_set1_pd(v);
-            let x = _mm_set_pd(x1, x0);
-            let t = _mm_add_pd(_mm_mul_pd(x, c(std::f64::consts::LOG2_E)), c(EXP_SHIFT));
-            let n = _mm_sub_pd(t, c(EXP_SHIFT));
-            let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(n, c(LN2_HI))), _mm_mul_pd(n, c(LN2_LO)));
-            let r2 = _mm_mul_pd(r, r);
-            let r4 = _mm_mul_pd(r2, r2);
-            let r8 = _mm_mul_pd(r4, r4);
-            let pair = |a: f64, b: f64| _mm_add_pd(c(a), _mm_mul_pd(c(b), r));
-            let k = &EXP_S;
-            let q0 = _mm_add_pd(pair(k[0], k[1]), _mm_mul_pd(pair(k[2], k[3]), r2));
-            let q1 = _mm_add_pd(pair(k[4], k[5]), _mm_mul_pd(pair(k[6], k[7]), r2));
-            let s = _mm_add_pd(_mm_add_pd(q0, _mm_mul_pd(q1, r4)), _mm_mul_pd(pair(k[8], k[9]), r8));
-            let p = _mm_add_pd(c(1.0), _mm_add_pd(r, _mm_mul_pd(r2, s)));
-            // 2^n: (n + 1023) << 52, with n the low bits of t
-            let n_int = _mm_sub_epi64(_mm_castpd_si128(t), _mm_castpd_si128(c(EXP_SHIFT)));
-            let two_n = _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n_int, _mm_set1_epi64x(1023))));
-            let e = _mm_mul_pd(p, two_n);
+            let e = exp_fast_m128(_mm_set_pd(x1, x0));
             (_mm_cvtsd_f64(e), _mm_cvtsd_f64(_mm_unpackhi_pd(e, e)))
         }
     }
@@ -161,10 +129,39 @@ pub(crate) fn exp2(x0: f64, x1: f64) -> (f64, f64) {
     }
 }
 
+/// [`exp2`]'s fast path on the two lanes of one SSE2 register (both |x| ≤ 708): the
+/// operations of [`exp_lane`], in the same order, lane by lane.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn exp_fast_m128(x: std::arch::x86_64::__m128d) -> std::arch::x86_64::__m128d {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only compute on values in
+    // registers.
+    unsafe {
+        let c = |v: f64| _mm_set1_pd(v);
+        let t = _mm_add_pd(_mm_mul_pd(x, c(std::f64::consts::LOG2_E)), c(EXP_SHIFT));
+        let n = _mm_sub_pd(t, c(EXP_SHIFT));
+        let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(n, c(LN2_HI))), _mm_mul_pd(n, c(LN2_LO)));
+        let r2 = _mm_mul_pd(r, r);
+        let r4 = _mm_mul_pd(r2, r2);
+        let r8 = _mm_mul_pd(r4, r4);
+        let pair = |a: f64, b: f64| _mm_add_pd(c(a), _mm_mul_pd(c(b), r));
+        let k = &EXP_S;
+        let q0 = _mm_add_pd(pair(k[0], k[1]), _mm_mul_pd(pair(k[2], k[3]), r2));
+        let q1 = _mm_add_pd(pair(k[4], k[5]), _mm_mul_pd(pair(k[6], k[7]), r2));
+        let s = _mm_add_pd(_mm_add_pd(q0, _mm_mul_pd(q1, r4)), _mm_mul_pd(pair(k[8], k[9]), r8));
+        let p = _mm_add_pd(c(1.0), _mm_add_pd(r, _mm_mul_pd(r2, s)));
+        // 2^n: (n + 1023) << 52, with n the low bits of t
+        let n_int = _mm_sub_epi64(_mm_castpd_si128(t), _mm_castpd_si128(c(EXP_SHIFT)));
+        let two_n = _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n_int, _mm_set1_epi64x(1023))));
+        _mm_mul_pd(p, two_n)
+    }
+}
+
 /// One lane of [`exp2`]'s fast path, the same operations in the same order (|x| ≤ 708).
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 #[inline(always)]
-fn exp_lane(x: f64) -> f64 {
+pub(crate) fn exp_lane(x: f64) -> f64 {
     let t = x * std::f64::consts::LOG2_E + EXP_SHIFT;
     let n = t - EXP_SHIFT;
     let r = (x - n * LN2_HI) - n * LN2_LO;

@@ -45,6 +45,7 @@ pub mod environment;
 pub mod error;
 pub mod gust;
 pub mod impact;
+mod lanes;
 pub mod montecarlo;
 pub mod plate;
 pub mod risk;

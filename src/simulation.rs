@@ -9,7 +9,7 @@ use crate::impact::{Contact, Impact, PlaneCrossing, Surface};
 use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
 use crate::state::RigidState;
-use crate::stepper::{first_root, rk4_step, HermiteSegment};
+use crate::stepper::{first_root, rk4_step, rk4_step_pair, HermiteSegment};
 use crate::targets::{check_outside, Building, Facade, FacadePass};
 use crate::wind::MeanWind;
 
@@ -419,13 +419,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// One step; returns true when the flight ended inside it.
     #[inline]
     fn advance(&mut self) -> Result<bool> {
-        if let Some(c) = &self.contact {
-            return Err(Error::FlightOver { time: c.time });
-        }
-        let t = self.step_index as f64 * self.h;
-        if t >= self.t_max {
-            return Err(Error::TimeLimit { t_max: self.t_max });
-        }
+        let t = self.step_start()?;
         let n = self.step_index;
         let (gust, rng, wind) = (&mut self.gust, &mut self.rng, self.wind);
         let next = rk4_step(&self.model, &self.state, t, self.h, |stage, time, elapsed| {
@@ -439,6 +433,68 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 rng,
             ))
         });
+        self.step_end(t, next)
+    }
+
+    /// One step of each of two flights of the same configuration (same plate, model, step
+    /// and targets; the Monte Carlo engine's clones of one prototype), their RK4 stages
+    /// evaluated side by side in two lanes. Each result is, bit for bit, what
+    /// [`advance`](Self::advance) gives for that flight alone; a flight that cannot step
+    /// (ended, time limit) returns its error and the other steps alone.
+    #[inline]
+    pub(crate) fn advance_pair(a: &mut Self, b: &mut Self) -> [Result<bool>; 2] {
+        let (ta, tb) = match (a.step_start(), b.step_start()) {
+            (Ok(ta), Ok(tb)) => (ta, tb),
+            (Err(e), Ok(_)) => return [Err(e), b.advance()],
+            (Ok(_), Err(e)) => return [a.advance(), Err(e)],
+            (Err(e), Err(f)) => return [Err(e), Err(f)],
+        };
+        let clocks = [a.step_index, b.step_index];
+        let (wind_a, wind_b) = (a.wind, b.wind);
+        let mut lanes = [(&mut a.gust, &mut a.rng), (&mut b.gust, &mut b.rng)];
+        let [na, nb] = rk4_step_pair(
+            &a.model,
+            [&a.state, &b.state],
+            [ta, tb],
+            a.h,
+            |j, stage, time, elapsed| {
+                let (gust, rng) = &mut lanes[j];
+                let g = gust.gust(
+                    StageClock {
+                        step: clocks[j],
+                        stage,
+                        time,
+                        elapsed,
+                    },
+                    rng,
+                );
+                if j == 0 {
+                    wind_a.with_gust(g)
+                } else {
+                    wind_b.with_gust(g)
+                }
+            },
+        );
+        [a.step_end(ta, na), b.step_end(tb, nb)]
+    }
+
+    /// The checks before a step; returns the step's start time.
+    #[inline]
+    fn step_start(&self) -> Result<f64> {
+        if let Some(c) = &self.contact {
+            return Err(Error::FlightOver { time: c.time });
+        }
+        let t = self.step_index as f64 * self.h;
+        if t >= self.t_max {
+            return Err(Error::TimeLimit { t_max: self.t_max });
+        }
+        Ok(t)
+    }
+
+    /// Takes the step from `t` to the RK4 result `next`: locates events inside it and
+    /// returns true when the flight ended there.
+    #[inline]
+    fn step_end(&mut self, t: f64, next: RigidState) -> Result<bool> {
         if !next.is_finite() {
             return Err(Error::NonFinite { time: t });
         }

@@ -1,7 +1,8 @@
 //! Classical RK4 (PHYSICS.md §2) and event location inside a step (§5).
 
 use crate::aero::CoefficientModel;
-use crate::dynamics::{FlightModel, StateDerivative};
+use crate::dynamics::FlightModel;
+use crate::lanes::{Lane, LaneState, V3};
 use crate::state::RigidState;
 use glam::DVec3;
 
@@ -18,35 +19,67 @@ pub fn rk4_step<C: CoefficientModel>(
     h: f64,
     mut wind: impl FnMut(u8, f64, f64) -> DVec3,
 ) -> RigidState {
+    rk4_lanes(model, &LaneState::from(state), h, |stage, c, elapsed| {
+        let time = if stage == 0 { t } else { t + c };
+        wind(stage, time, elapsed).into()
+    })
+    .into()
+}
+
+/// [`rk4_step`] for two flights of the same model side by side, lane j flying `states[j]`
+/// from time `t[j]` with the wind `wind(j, stage, stage_time, elapsed)`. Each flight's result
+/// is, bit for bit, what [`rk4_step`] gives for it alone (the same operations, lane by lane).
+#[inline]
+pub(crate) fn rk4_step_pair<C: CoefficientModel>(
+    model: &FlightModel<C>,
+    states: [&RigidState; 2],
+    t: [f64; 2],
+    h: f64,
+    mut wind: impl FnMut(usize, u8, f64, f64) -> DVec3,
+) -> [RigidState; 2] {
+    rk4_lanes(model, &LaneState::pack(states), h, |stage, c, elapsed| {
+        let time = |j: usize| if stage == 0 { t[j] } else { t[j] + c };
+        V3::pack([wind(0, stage, time(0), elapsed), wind(1, stage, time(1), elapsed)])
+    })
+    .unpack()
+}
+
+/// The RK4 step over lanes; `wind(stage, c, elapsed)` gets the stage's offset c from the
+/// step's start (0, h/2, h/2, h).
+#[inline(always)]
+fn rk4_lanes<T: Lane, C: CoefficientModel>(
+    model: &FlightModel<C>,
+    state: &LaneState<T>,
+    h: f64,
+    mut wind: impl FnMut(u8, f64, f64) -> V3<T>,
+) -> LaneState<T> {
     let half = 0.5 * h;
     // The four stages in one loop, so the (inlined) derivative appears once in the machine
     // code: four copies overflow the CPU's decoded-instruction cache. Stage i evaluates
     // f(t + c_i, s + c_i k_{i−1}) and adds w_i k_i to the sum; the arithmetic, and its order,
     // are exactly those of the four stages written out (k1 + 2k2 + 2k3 + k4; w = 1 is exact).
     const WEIGHT: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
-    let mut k = model.derivative(state, wind(0, t, 0.0));
+    let mut k = model.derivative_lanes(state, wind(0, 0.0, 0.0));
     let mut sum = k;
     for stage in 1..4u8 {
         let c = if stage == 3 { h } else { half };
         let elapsed = if stage == 2 { 0.0 } else { half };
-        k = model.derivative(&state.add_scaled(c, &k), wind(stage, t + c, elapsed));
-        let w = WEIGHT[usize::from(stage)];
-        sum = StateDerivative {
-            position: sum.position + w * k.position,
-            velocity: sum.velocity + w * k.velocity,
+        k = model.derivative_lanes(&state.add_scaled(T::splat(c), &k), wind(stage, c, elapsed));
+        let w = T::splat(WEIGHT[usize::from(stage)]);
+        sum = LaneState {
+            position: sum.position + k.position * w,
+            velocity: sum.velocity + k.velocity * w,
             orientation: sum.orientation + k.orientation * w,
-            angular_velocity: sum.angular_velocity + w * k.angular_velocity,
+            angular_velocity: sum.angular_velocity + k.angular_velocity * w,
         };
     }
-    let sixth = h / 6.0;
-    let mut next = RigidState {
+    let sixth = T::splat(h / 6.0);
+    LaneState {
         position: state.position + sum.position * sixth,
         velocity: state.velocity + sum.velocity * sixth,
-        orientation: state.orientation + sum.orientation * sixth,
+        orientation: (state.orientation + sum.orientation * sixth).normalize(),
         angular_velocity: state.angular_velocity + sum.angular_velocity * sixth,
-    };
-    next.orientation = next.orientation.normalize();
-    next
+    }
 }
 
 /// Cubic Hermite interpolant of the centroid path over one step of length `h`:
@@ -384,6 +417,103 @@ mod tests {
             }
         }
         (0.5 * (lo + hi), evaluations)
+    }
+
+    fn state_bits(s: &RigidState) -> [u64; 13] {
+        let mut b = [0u64; 13];
+        let v = [
+            s.position.to_array().as_slice(),
+            s.velocity.to_array().as_slice(),
+            s.orientation.to_array().as_slice(),
+            s.angular_velocity.to_array().as_slice(),
+        ]
+        .concat();
+        for (o, x) in b.iter_mut().zip(v) {
+            // every NaN is the same NaN here
+            *o = if x.is_nan() { u64::MAX } else { x.to_bits() };
+        }
+        b
+    }
+
+    /// Two flights stepped side by side give, each, the bits of the step taken alone, for
+    /// the analytic plate (two-lane coefficients) and a table (the default pair hook), with
+    /// every model switch on and off, at random states and at the branches' edges (flow
+    /// along the normal, no relative flow, no rotation), and a NaN state in one lane does
+    /// not touch the other.
+    #[test]
+    fn paired_step_is_two_single_steps_bit_for_bit() {
+        use crate::aero::{AnalyticPlate, CoefficientTable};
+        use crate::environment::{AeroOptions, Environment};
+        use crate::plate::Plate;
+        use glam::DQuat;
+        fn check<C: CoefficientModel>(model: &FlightModel<C>, rng: &mut rand_pcg::Pcg64Mcg) {
+            let random_state = |rng: &mut rand_pcg::Pcg64Mcg| RigidState {
+                position: DVec3::new(rng.random(), 5.0 + rng.random::<f64>(), rng.random()),
+                velocity: DVec3::new(
+                    rng.random_range(-20.0..40.0),
+                    rng.random_range(-20.0..20.0),
+                    rng.random_range(-5.0..5.0),
+                ),
+                // deliberately not unit: RK4 stage quaternions are not
+                orientation: DQuat::from_euler(glam::EulerRot::YZX, rng.random(), rng.random(), rng.random())
+                    * rng.random_range(0.9..1.1),
+                angular_velocity: DVec3::new(
+                    rng.random_range(-9.0..9.0),
+                    rng.random_range(-9.0..9.0),
+                    rng.random_range(-9.0..9.0),
+                ),
+            };
+            let wind = |stage: u8, time: f64, elapsed: f64| DVec3::new(30.0 + time, f64::from(stage), elapsed);
+            let h = 0.05;
+            let mut states: Vec<(RigidState, f64)> = (0..400).map(|_| (random_state(rng), rng.random())).collect();
+            // stage 0 with U_p along the body normal (s = 0), with no relative flow, without rotation
+            let t = 0.25;
+            let along_normal = RigidState {
+                velocity: DVec3::new(10.0 + t, 0.0, 0.0),
+                orientation: DQuat::IDENTITY,
+                ..random_state(rng)
+            };
+            let still = RigidState {
+                velocity: DVec3::new(30.0 + t, 0.0, 0.0),
+                ..random_state(rng)
+            };
+            let no_spin = RigidState {
+                angular_velocity: DVec3::ZERO,
+                ..along_normal
+            };
+            let nan = RigidState {
+                velocity: DVec3::new(f64::NAN, 1.0, 0.0),
+                ..random_state(rng)
+            };
+            states.extend([(along_normal, t), (still, t), (no_spin, t), (nan, t)]);
+            for k in 0..states.len() {
+                let ((a, ta), (b, tb)) = (states[k], states[(k * 31 + 7) % states.len()]);
+                let pair = rk4_step_pair(model, [&a, &b], [ta, tb], h, |_, stage, time, elapsed| {
+                    wind(stage, time, elapsed)
+                });
+                for (j, (s, t)) in [(a, ta), (b, tb)].into_iter().enumerate() {
+                    let alone = rk4_step(model, &s, t, h, wind);
+                    assert_eq!(state_bits(&pair[j]), state_bits(&alone), "case {k}, lane {j}: {s:?}");
+                }
+            }
+        }
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(8);
+        let plate = Plate::roof_sheathing();
+        let axis = CoefficientTable::uniform_axis(3.0);
+        let table = CoefficientTable::sample(&AnalyticPlate::default(), &plate, &axis, &axis).unwrap();
+        for mask in 0..8 {
+            let aero = AeroOptions {
+                rotational_normal_force: mask & 1 != 0,
+                centre_of_pressure_moment: mask & 2 != 0,
+                damping_moment: mask & 4 != 0,
+                ..AeroOptions::default()
+            };
+            check(
+                &FlightModel::new(plate, Environment::default(), aero, AnalyticPlate::default()),
+                &mut rng,
+            );
+            check(&FlightModel::new(plate, Environment::default(), aero, &table), &mut rng);
+        }
     }
 
     #[test]

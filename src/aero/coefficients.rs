@@ -1,6 +1,6 @@
 //! Normal-force and centre-of-pressure coefficients (PHYSICS.md §4, "Coefficients").
 
-use crate::elementary::exp2;
+use crate::lanes::{Lane, F2};
 use std::f64::consts::{FRAC_2_PI, PI};
 
 /// Coefficients at one flow condition.
@@ -27,6 +27,17 @@ pub trait CoefficientModel: Send + Sync {
     fn uses_tilt(&self) -> bool {
         true
     }
+
+    /// C_N and h at two flow conditions at once (lane `j` of each array is one condition).
+    /// The Monte Carlo engine flies flights in pairs and calls this; the default calls
+    /// [`coefficients`](Self::coefficients) once per lane. An override (the analytic plate
+    /// computes both lanes in one pass of two-lane arithmetic) must return exactly what
+    /// those two calls return, bit for bit: a flight's result must not depend on which
+    /// flight it was paired with.
+    #[inline]
+    fn coefficients_pair(&self, epsilon: [f64; 2], gamma: [f64; 2], aspect_ratio: [f64; 2]) -> [AeroCoefficients; 2] {
+        [0, 1].map(|j| self.coefficients(epsilon[j], gamma[j], aspect_ratio[j]))
+    }
 }
 
 /// Forwards the trait through references and smart pointers.
@@ -41,6 +52,15 @@ macro_rules! forward_coefficient_model {
             fn uses_tilt(&self) -> bool {
                 (**self).uses_tilt()
             }
+            #[inline]
+            fn coefficients_pair(
+                &self,
+                epsilon: [f64; 2],
+                gamma: [f64; 2],
+                aspect_ratio: [f64; 2],
+            ) -> [AeroCoefficients; 2] {
+                (**self).coefficients_pair(epsilon, gamma, aspect_ratio)
+            }
         }
     )*};
 }
@@ -51,7 +71,13 @@ forward_coefficient_model!(&T, std::sync::Arc<T>, Box<T>);
 /// (one division).
 #[inline(always)]
 pub fn lift_slope(aspect_ratio: f64) -> f64 {
-    2.0 * PI * aspect_ratio / (aspect_ratio + 2.0)
+    lift_slope_lanes(aspect_ratio)
+}
+
+/// [`lift_slope`] lane by lane.
+#[inline(always)]
+pub(crate) fn lift_slope_lanes<T: Lane>(aspect_ratio: T) -> T {
+    T::splat(2.0 * PI) * aspect_ratio / (aspect_ratio + T::splat(2.0))
 }
 
 /// The default analytic flat plate (PHYSICS.md §4):
@@ -71,21 +97,48 @@ impl Default for AnalyticPlate {
     }
 }
 
-impl CoefficientModel for AnalyticPlate {
+impl AnalyticPlate {
+    /// (C_N, h) at (ε, AR), lane by lane.
     #[inline(always)]
-    fn coefficients(&self, epsilon: f64, _gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+    fn evaluate<T: Lane>(&self, epsilon: T, aspect_ratio: T) -> (T, T) {
         // (1/C_N90 is loop-invariant in a flight; C_Lα is shared with ΔC_N)
-        let k = lift_slope(aspect_ratio) * (1.0 / self.c_n90);
+        let k = lift_slope_lanes(aspect_ratio) * T::splat(1.0 / self.c_n90);
         // tanh(kε)/tanh(kπ/2) through two exponentials: with a = e^{−2kε}, b = e^{−kπ},
         // tanh(kε) = (1 − a)/(1 + a) and tanh(kπ/2) = (1 − b)/(1 + b). The absolute error of
         // C_N stays below 4e-16 (tested against `tanh`); it is about twice as fast. The
         // factor C_N90/tanh(kπ/2) needs AR only, so it is ready before ε is.
         // a = e^{−2kε}, b = e^{−kπ} in one two-lane exponential
-        let (a, b) = exp2(-2.0 * k * epsilon, -k * PI);
+        let (a, b) = T::exp_pair(T::splat(-2.0) * k * epsilon, -k * T::splat(PI));
+        let one = T::splat(1.0);
+        (
+            T::splat(self.c_n90) * (one + b) * (one - a) / ((one - b) * (one + a)),
+            T::splat(0.25) * (one - epsilon * T::splat(FRAC_2_PI)),
+        )
+    }
+}
+
+impl CoefficientModel for AnalyticPlate {
+    #[inline(always)]
+    fn coefficients(&self, epsilon: f64, _gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        let (normal, centre_of_pressure) = self.evaluate(epsilon, aspect_ratio);
         AeroCoefficients {
-            normal: self.c_n90 * (1.0 + b) * (1.0 - a) / ((1.0 - b) * (1.0 + a)),
-            centre_of_pressure: 0.25 * (1.0 - epsilon * FRAC_2_PI),
+            normal,
+            centre_of_pressure,
         }
+    }
+    /// Both lanes in one pass of two-lane arithmetic (the same operations as
+    /// [`coefficients`](CoefficientModel::coefficients), lane by lane).
+    #[inline(always)]
+    fn coefficients_pair(&self, epsilon: [f64; 2], _gamma: [f64; 2], aspect_ratio: [f64; 2]) -> [AeroCoefficients; 2] {
+        let (n, h) = self.evaluate(
+            F2::new(epsilon[0], epsilon[1]),
+            F2::new(aspect_ratio[0], aspect_ratio[1]),
+        );
+        let (n, h) = (n.to_array(), h.to_array());
+        [0, 1].map(|j| AeroCoefficients {
+            normal: n[j],
+            centre_of_pressure: h[j],
+        })
     }
     /// The analytic plate depends on γ only through AR.
     #[inline]

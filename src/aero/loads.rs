@@ -1,10 +1,10 @@
 //! Normal force, rotational ΔC_N, centre-of-pressure and damping moments (PHYSICS.md §4).
 
-use super::coefficients::{lift_slope, CoefficientModel};
+use super::coefficients::{lift_slope, lift_slope_lanes, CoefficientModel};
 use super::flow::FlowAngles;
 use super::sgn;
-use crate::elementary::{atan2_first_quadrant, div2};
 use crate::environment::{AeroOptions, Environment};
+use crate::lanes::{Lane, V3};
 use crate::plate::Plate;
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
@@ -88,7 +88,22 @@ pub fn body_loads<C: CoefficientModel + ?Sized>(
     u_body: DVec3,
     omega: DVec3,
 ) -> BodyLoads {
-    body_loads_scaled(plate, env, options, coefficients, u_body, 1.0, omega).0
+    let l = body_loads_scaled(plate, env, options, coefficients, u_body.into(), 1.0, omega.into()).0;
+    BodyLoads {
+        normal_force: l.normal_force,
+        moment: l.moment.into(),
+        c_n: l.c_n,
+        delta_c_n: l.delta_c_n,
+    }
+}
+
+/// [`BodyLoads`] of lanes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LaneLoads<T> {
+    pub(crate) normal_force: T,
+    pub(crate) moment: V3<T>,
+    pub(crate) c_n: T,
+    pub(crate) delta_c_n: T,
 }
 
 /// [`body_loads`] for U_p = `u_scaled` / `norm2` (`norm2` > 0); also returns 1/`norm2`. The
@@ -96,71 +111,85 @@ pub fn body_loads<C: CoefficientModel + ?Sized>(
 /// directly; the flight loop passes the body-axis vector before its division by |q|²
 /// (`norm2`), which shortens the dependency chain of an evaluation, and the division 1/|q|²
 /// shares a two-lane division with AR. With `norm2` = 1 this is `body_loads` exactly.
+///
+/// Written over [`Lane`]: one flight (`f64`) or two side by side, with every branch a lane
+/// select that picks what the branch computes.
 #[inline(always)]
-pub(crate) fn body_loads_scaled<C: CoefficientModel + ?Sized>(
+pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     plate: &Plate,
     env: &Environment,
     options: &AeroOptions,
     coefficients: &C,
-    u_scaled: DVec3,
-    norm2: f64,
-    omega: DVec3,
-) -> (BodyLoads, f64) {
-    let area = plate.area();
+    u_scaled: V3<T>,
+    norm2: T,
+    omega: V3<T>,
+) -> (LaneLoads<T>, T) {
+    let zero = T::splat(0.0);
+    let area = T::splat(plate.area());
+    let (l_y, l_z) = (T::splat(plate.l_y()), T::splat(plate.l_z()));
     // Angles and aspect ratio from the direction of U_p.
     let (ax, ay, az) = (u_scaled.x.abs(), u_scaled.y.abs(), u_scaled.z.abs());
     let s2_dir = u_scaled.y * u_scaled.y + u_scaled.z * u_scaled.z;
     // s = 0: ε = π/2, γ = 0, so b = l_Z (N/s → l_Z); N and s² are replaced so AR stays b²/A.
     let s_dir = s2_dir.sqrt();
-    let (epsilon, n_dir, s2_ar) = if s2_dir > 0.0 {
-        (
-            atan2_first_quadrant(ax, s_dir),
-            plate.l_z() * ay + plate.l_y() * az,
-            s2_dir,
-        )
+    let off_normal = s2_dir.gt(zero);
+    let (epsilon, n_dir, s2_ar) = T::pick(
+        off_normal,
+        || (T::atan2_first_quadrant(ax, s_dir), l_z * ay + l_y * az, s2_dir),
+        || (T::splat(FRAC_PI_2), l_z, T::splat(1.0)),
+    );
+    let gamma = if coefficients.uses_tilt() {
+        T::pick(off_normal, || T::atan2_first_quadrant(az, ay), || zero)
     } else {
-        (FRAC_PI_2, plate.l_z(), 1.0)
+        T::splat(f64::NAN)
     };
-    let gamma = match (coefficients.uses_tilt(), s2_dir > 0.0) {
-        (false, _) => f64::NAN,
-        (true, true) => atan2_first_quadrant(az, ay),
-        (true, false) => 0.0,
-    };
-    let (aspect_ratio, scale) = div2(n_dir * n_dir, area * s2_ar, 1.0, norm2);
-    let coef = coefficients.coefficients(epsilon, gamma, aspect_ratio);
+    let (aspect_ratio, scale) = T::div_pair(n_dir * n_dir, area * s2_ar, T::splat(1.0), norm2);
+    let (c_n, h) = T::coefficients(coefficients, epsilon, gamma, aspect_ratio);
     // Magnitudes from U_p itself.
     let u_body = u_scaled * scale;
     let (ux, uy, uz) = (u_body.x, u_body.y, u_body.z);
     let scale2 = scale * scale;
     let s2 = s2_dir * scale2;
     let v2 = (u_scaled.x * u_scaled.x + s2_dir) * scale2;
-    let n = (plate.l_z() * ay + plate.l_y() * az) * scale;
-    let in_plane = s2 > 0.0 && n > 0.0;
+    let n = (l_z * ay + l_y * az) * scale;
+    let in_plane = T::and(s2.gt(zero), n.gt(zero));
     // U̇_p = −ω × U_p; P = s² sgn(u_X) u̇_X − |u_X| (u_Y u̇_Y + u_Z u̇_Z) = ε̇ s V².
     let du = u_body.cross(omega);
-    let p = s2 * sgn(ux) * du.x - ux.abs() * (uy * du.y + uz * du.z);
+    let p = s2 * ux.sgn() * du.x - ux.abs() * (uy * du.y + uz * du.z);
     // |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) and c/s = A/N, in one two-lane division
-    let (arg, chord_over_s) = div2(p.abs() * area * (s_dir * scale), 2.0 * n * v2 * v2, area, n);
-    let delta = if options.rotational_normal_force && in_plane {
-        sgn(p) * lift_slope(aspect_ratio) * arg.min(0.4)
+    let (arg, chord_over_s) = T::div_pair(p.abs() * area * (s_dir * scale), T::splat(2.0) * n * v2 * v2, area, n);
+    let delta = if options.rotational_normal_force {
+        T::pick(
+            in_plane,
+            || p.sgn() * lift_slope_lanes(aspect_ratio) * arg.min(T::splat(0.4)),
+            || zero,
+        )
     } else {
-        0.0
+        zero
     };
-    let f_x = (coef.normal + delta) * (-sgn(ux) * (0.5 * env.air_density * v2 * area));
-    let mut moment = DVec3::ZERO;
-    if options.centre_of_pressure_moment && in_plane {
+    let f_x = (c_n + delta) * (-ux.sgn() * (T::splat(0.5 * env.air_density) * v2 * area));
+    let mut moment = V3::new(zero, zero, zero);
+    if options.centre_of_pressure_moment {
         // r_cp = h c (0, u_Y, u_Z)/s = h (A/N) (0, u_Y, u_Z)
-        let d = coef.centre_of_pressure * chord_over_s * f_x;
-        moment += DVec3::new(0.0, uz * d, -uy * d);
+        let d = h * chord_over_s * f_x;
+        moment = T::pick(in_plane, || moment + V3::new(zero, uz * d, -uy * d), || moment);
     }
     if options.damping_moment {
-        moment += damping_moment(plate, env.air_density, v2.sqrt(), omega, options.damping_coefficients);
+        // M_D = C_DM ½ρA ℓ² (V + |ω| ℓ/2) ω, the constant factors grouped
+        let l = plate.damping_lengths();
+        let factor = options.damping_coefficients * (0.5 * env.air_density * plate.area()) * l * l;
+        let lever = V3::splat(l) * (T::splat(0.5) * omega.length());
+        let speed = v2.sqrt();
+        moment = moment
+            + V3::splat(factor)
+                .mul_elem(V3::new(speed, speed, speed) + lever)
+                .mul_elem(omega);
     }
     (
-        BodyLoads {
+        LaneLoads {
             normal_force: f_x,
             moment,
-            c_n: coef.normal,
+            c_n,
             delta_c_n: delta,
         },
         scale,
@@ -425,10 +454,13 @@ mod tests {
             );
             // the flight loop's entry: U_p given as |q|² U_p with |q|² ≠ 1
             let n2 = rng.random_range(0.5..2.0);
-            let (scaled, inv_n2) = body_loads_scaled(&p, &env, &opt, m, u * n2, n2, w);
+            let (scaled, inv_n2) = body_loads_scaled(&p, &env, &opt, m, (u * n2).into(), n2, w.into());
             assert_eq!(inv_n2, 1.0 / n2);
             assert!(close(scaled.normal_force, want.normal_force, f_scale), "{case}");
-            assert!((scaled.moment - want.moment).length() <= 1e-12 * m_scale, "{case}");
+            assert!(
+                (DVec3::from(scaled.moment) - want.moment).length() <= 1e-12 * m_scale,
+                "{case}"
+            );
         }
     }
 

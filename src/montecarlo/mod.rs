@@ -32,6 +32,13 @@ pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
 /// Flights computed between two progress calls (and buffered for the ordered fold).
 const BATCH: u64 = 8192;
 
+/// Flights per parallel task (flown in pairs on one thread; the last of a task flies alone).
+#[cfg(feature = "parallel")]
+const TASK: u64 = 128;
+
+/// How a flight ended: (V_H, contact), or the failure with the sampled V_H.
+type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
+
 /// Progress callback: (flights done, flights total) of the current call.
 pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
 
@@ -314,14 +321,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             .build()
     }
 
-    /// Flies flight `index` on `sim` and leaves the result in it: (V_H, contact), or the
-    /// failure with the sampled V_H.
+    /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight
+    /// that failed before its first step (with the sampled V_H).
     #[inline]
-    fn fly(
-        &self,
-        sim: &mut Simulation<GustSpec, &C>,
-        index: u64,
-    ) -> std::result::Result<(f64, Contact), (FailureKind, f64)> {
+    fn begin(&self, sim: &mut Simulation<GustSpec, &C>, index: u64) -> std::result::Result<f64, (FailureKind, f64)> {
         let mut rng = flight_rng(self.seed, index);
         let v_h = self.wind_speed.sample_speed(&mut rng);
         if !(v_h.is_finite() && v_h > 0.0) {
@@ -333,11 +336,66 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         };
         sim.restart(self.scenario.initial_state, wind, rng)
             .map_err(|_| (FailureKind::InvalidWindSpeed, v_h))?;
-        match sim.run_to_contact() {
-            Ok(c) => Ok((v_h, c)),
-            Err(Error::TimeLimit { .. }) => Err((FailureKind::TimeLimit, v_h)),
-            Err(_) => Err((FailureKind::NonFinite, v_h)),
+        Ok(v_h)
+    }
+
+    /// Flies the flights of `range` two at a time on `sims`, their derivatives evaluated
+    /// side by side ([`Simulation::advance_pair`]); a lane whose flight ends takes the next
+    /// index, and the last flight of the range flies alone. Each flight's result is the one
+    /// it has flown alone (bit for bit), so pairing never changes results. `make(sim, index,
+    /// result)` turns each ended flight into a `T`; `out` gets them in index order.
+    fn fly_range<T>(
+        &self,
+        sims: &mut [Simulation<GustSpec, &C>; 2],
+        range: Range<u64>,
+        out: &mut Vec<T>,
+        make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+    ) {
+        let start = range.start;
+        let mut slots: Vec<Option<T>> = (start..range.end).map(|_| None).collect();
+        let mut next = start;
+        // (index, V_H) of the flight in each lane
+        let mut lanes: [Option<(u64, f64)>; 2] = [None, None];
+        loop {
+            for (lane, sim) in lanes.iter_mut().zip(sims.iter_mut()) {
+                while lane.is_none() && next < range.end {
+                    let i = next;
+                    next += 1;
+                    match self.begin(sim, i) {
+                        Ok(v_h) => *lane = Some((i, v_h)),
+                        Err(e) => slots[(i - start) as usize] = Some(make(sim, i, Err(e))),
+                    }
+                }
+            }
+            let results = match lanes {
+                [Some(_), Some(_)] => {
+                    let [a, b] = &mut *sims;
+                    Simulation::advance_pair(a, b).map(Some)
+                }
+                [Some(_), None] => [Some(sims[0].run_to_contact().map(|_| true)), None],
+                [None, Some(_)] => [None, Some(sims[1].run_to_contact().map(|_| true))],
+                [None, None] => break,
+            };
+            for (j, result) in results.into_iter().enumerate() {
+                let flown = match result {
+                    None | Some(Ok(false)) => continue,
+                    Some(Ok(true)) => Ok(*sims[j].contact().expect("the flight has ended")),
+                    Some(Err(e)) => Err(e),
+                };
+                let (i, v_h) = lanes[j].take().expect("an active lane");
+                let flown = match flown {
+                    Ok(c) => Ok((v_h, c)),
+                    Err(Error::TimeLimit { .. }) => Err((FailureKind::TimeLimit, v_h)),
+                    Err(_) => Err((FailureKind::NonFinite, v_h)),
+                };
+                slots[(i - start) as usize] = Some(make(&sims[j], i, flown));
+            }
         }
+        out.extend(
+            slots
+                .into_iter()
+                .map(|s| s.expect("every flight of the range has flown")),
+        );
     }
 
     fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, v_h: f64, c: Contact) -> FlightOutcome {
@@ -361,29 +419,40 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         }
     }
 
-    /// Runs `fill(sim, index) -> T` for every index of `range` into `out` (in index order), in
-    /// parallel where enabled.
+    /// Flies every flight of `range`, turning each into a `T` with `make`, into `out` (in
+    /// index order), in parallel where enabled: tasks of [`TASK`] consecutive flights, each
+    /// flown in pairs on one thread's pair of simulations.
     fn fill<T: Send>(
         &self,
         range: Range<u64>,
         out: &mut Vec<T>,
-        fill: impl Fn(&mut Simulation<GustSpec, &C>, u64) -> T + Sync,
+        make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
     ) -> Result<()> {
         let proto = self.simulation()?;
+        out.clear();
         #[cfg(feature = "parallel")]
         if self.threads != Some(1) {
             use rayon::prelude::*;
-            let start = range.start;
-            (0..(range.end - range.start) as usize)
+            let (start, end) = (range.start, range.end);
+            let parts: Vec<Vec<T>> = (0..(end - start).div_ceil(TASK))
                 .into_par_iter()
-                .map_init(|| proto.clone(), |sim, k| fill(sim, start + k as u64))
-                .collect_into_vec(out);
+                .map_init(
+                    || [proto.clone(), proto.clone()],
+                    |sims, k| {
+                        let a = start + k * TASK;
+                        let b = (a + TASK).min(end);
+                        let mut part = Vec::with_capacity((b - a) as usize);
+                        self.fly_range(sims, a..b, &mut part, &make);
+                        part
+                    },
+                )
+                .collect();
+            out.extend(parts.into_iter().flatten());
             return Ok(());
         }
         // one thread (or no `parallel` feature): on the calling thread, no pool
-        let mut sim = proto;
-        out.clear();
-        out.extend(range.map(|i| fill(&mut sim, i)));
+        let mut sims = [proto.clone(), proto];
+        self.fly_range(&mut sims, range, out, &make);
         Ok(())
     }
 
@@ -443,7 +512,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         &self,
         range: Range<u64>,
         summary: &mut Summary,
-        produce: impl Fn(&mut Simulation<GustSpec, &C>, u64) -> T + Sync,
+        make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
         mut consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
         self.check_range(&range)?;
@@ -454,7 +523,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             for batch in self.batches(range.clone()) {
                 let first = batch.start;
                 done += batch.end - batch.start;
-                self.fill(batch, &mut buf, &produce)?;
+                self.fill(batch, &mut buf, &make)?;
                 let mut current: Option<ChunkSummary> = None;
                 for (k, item) in buf.iter().enumerate() {
                     let i = first + k as u64;
@@ -487,7 +556,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.drive(
             range,
             &mut summary,
-            |sim, i| match self.fly(sim, i) {
+            |_, _, flown| match flown {
                 Ok((wind_speed, contact)) => Record::Landed { wind_speed, contact },
                 Err((kind, _)) => Record::Failed(kind),
             },
@@ -508,8 +577,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.drive(
             range,
             &mut summary,
-            |sim, i| {
-                self.fly(sim, i)
+            |sim, i, flown| {
+                flown
                     .map(|(v, c)| self.outcome(sim, i, v, c))
                     .map_err(|(kind, wind_speed)| FlightFailure {
                         index: i,

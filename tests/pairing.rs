@@ -1,0 +1,145 @@
+//! The Monte Carlo engine flies flights two at a time, their derivatives side by side in the
+//! two lanes of an SSE2 register. A flight's result must not depend on that: every outcome
+//! must be, bit for bit, the flight flown alone with `Simulation` from the same draws.
+
+use glam::DVec3;
+use windborne::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
+use windborne::gust::{GustSpec, OuGust};
+use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
+use windborne::prelude::*;
+use windborne::rng::flight_rng;
+use windborne::scenario::{kordi_scenario, Scenario};
+use windborne::targets::{Building, Facade};
+use windborne::wind::MeanWind;
+use windborne::wind_speed::WindSpeedSampler;
+
+/// Flight `index` of `sc` flown alone, exactly as the engine's contract describes it: V_H
+/// first from `flight_rng(seed, index)`, then the gusts from the same generator.
+fn alone<C: CoefficientModel>(sc: &Scenario, coefficients: C, seed: u64, index: u64) -> (f64, Result<Impact>) {
+    let mut rng = flight_rng(seed, index);
+    let v_h = sc.wind_speed.sample_speed(&mut rng);
+    let mut sim = Simulation::builder()
+        .plate(sc.plate)
+        .initial_state(sc.initial_state)
+        .flight_wind_ratio(sc.flight_wind_ratio)
+        .gust(sc.gust.clone())
+        .coefficients(coefficients)
+        .environment(sc.environment)
+        .aero_options(sc.aero)
+        .time_step(sc.time_step)
+        .ground_height(sc.ground_height)
+        .time_limit(sc.time_limit)
+        .record_planes(&sc.planes)
+        .buildings(&sc.buildings)
+        .facades(&sc.facades)
+        .build()
+        .unwrap();
+    let wind = MeanWind {
+        reference_speed: v_h,
+        flight_wind_ratio: sc.flight_wind_ratio,
+    };
+    sim.restart(sc.initial_state, wind, rng).unwrap();
+    (v_h, sim.run_to_impact())
+}
+
+fn bits(v: DVec3) -> [u64; 3] {
+    v.to_array().map(f64::to_bits)
+}
+
+/// Compares every flight of `run` with the flight flown alone; returns (landed, failed).
+fn check<C: CoefficientModel + Clone>(
+    sc: &Scenario,
+    coefficients: C,
+    seed: u64,
+    run: &MonteCarloRun,
+) -> (usize, usize) {
+    let (mut landed, mut failed) = (0, 0);
+    let mut outcomes = run.outcomes.iter();
+    let mut failures = run.failures.iter();
+    for i in 0..(run.outcomes.len() + run.failures.len()) as u64 {
+        let (v_h, flown) = alone(sc, coefficients.clone(), seed, i);
+        match flown {
+            Ok(imp) => {
+                let o = outcomes.next().expect("a landed flight");
+                assert_eq!(o.index, i);
+                assert_eq!(o.wind_speed.to_bits(), v_h.to_bits());
+                assert_eq!(o.flight_time.to_bits(), imp.time().to_bits(), "flight {i}");
+                assert_eq!(bits(o.landing), bits(imp.position()), "flight {i}");
+                assert_eq!(bits(o.impact_velocity), bits(imp.velocity()), "flight {i}");
+                assert_eq!(bits(o.angular_velocity), bits(imp.angular_velocity()), "flight {i}");
+                assert_eq!(o.surface, imp.surface(), "flight {i}");
+                assert_eq!(o.crossings, imp.crossings, "flight {i}");
+                assert_eq!(o.facade_passes, imp.facade_passes, "flight {i}");
+                landed += 1;
+            }
+            Err(e) => {
+                let f = failures.next().expect("a failed flight");
+                assert_eq!(f.index, i);
+                let kind = match e {
+                    windborne::Error::TimeLimit { .. } => FailureKind::TimeLimit,
+                    _ => FailureKind::NonFinite,
+                };
+                assert_eq!(f.kind, kind, "flight {i}: {e}");
+                failed += 1;
+            }
+        }
+    }
+    assert!(outcomes.next().is_none() && failures.next().is_none());
+    (landed, failed)
+}
+
+fn run<C: CoefficientModel + Clone>(
+    sc: &Scenario,
+    coefficients: C,
+    flights: u64,
+    seed: u64,
+    threads: usize,
+) -> MonteCarloRun {
+    MonteCarlo::builder(sc.clone())
+        .flights(flights)
+        .seed(seed)
+        .threads(threads)
+        .coefficients(coefficients)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap()
+}
+
+#[test]
+fn paired_flights_are_the_flights_flown_alone() {
+    // an odd count, so that the last flight of the range flies alone, and two thread counts
+    // (the parallel engine pairs different neighbours than the one-thread one at task ends)
+    for direction in [0.0, 30.0, 90.0] {
+        let sc = kordi_scenario(direction).unwrap();
+        for threads in [1, 2] {
+            let r = run(&sc, AnalyticPlate::default(), 157, 7, threads);
+            let (landed, _) = check(&sc, AnalyticPlate::default(), 7, &r);
+            assert!(landed > 150, "{direction}°: {landed}");
+        }
+    }
+}
+
+#[test]
+fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
+    // A time limit that about half the flights hit (a lane ends while the other flies on),
+    // a building and a window facade (events located per lane), Ornstein–Uhlenbeck gusts
+    // (per-lane state), and a coefficient table (the default, scalar `coefficients_pair`).
+    let mut sc = kordi_scenario(0.0).unwrap();
+    sc.time_limit = 1.6;
+    sc.buildings = vec![Building::new(DVec3::new(45.0, 0.0, 0.0), 10.0, 30.0, 0.0, 4.0, 6.0).unwrap()];
+    sc.facades = vec![Facade::new(DVec3::new(25.0, 0.0, 0.0), 40.0, 12.0, 0.0).unwrap()];
+    sc.gust = GustSpec::OrnsteinUhlenbeck(OuGust::new(DVec3::new(0.1, 0.15, 0.15), DVec3::splat(0.3)).unwrap());
+    let axis = CoefficientTable::uniform_axis(2.0);
+    let table = CoefficientTable::sample(&AnalyticPlate::default(), &sc.plate, &axis, &axis).unwrap();
+    let r = run(&sc, AnalyticPlate::default(), 201, 3, 2);
+    let (landed, failed) = check(&sc, AnalyticPlate::default(), 3, &r);
+    let hits = r.outcomes.iter().filter(|o| o.surface != Surface::Ground).count();
+    let passes: usize = r.outcomes.iter().map(|o| o.facade_passes.len()).sum();
+    assert!(
+        landed > 20 && failed > 20 && hits > 5 && passes > 5,
+        "{landed} {failed} {hits} {passes}"
+    );
+    let r = run(&sc, &table, 101, 4, 1);
+    check(&sc, &table, 4, &r);
+}
