@@ -84,6 +84,32 @@ fn step_loop_does_not_allocate() {
     }
 }
 
+/// The Monte Carlo engine flies flights in pairs through its own step loop: its allocations
+/// (buffers per batch and per run) must not depend on how many steps the flights take.
+#[test]
+fn paired_monte_carlo_allocations_do_not_grow_with_the_steps() {
+    use windborne::montecarlo::MonteCarlo;
+    use windborne::scenario::kordi_scenario;
+    let run = |h: f64, flights: u64| {
+        let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
+            .flights(flights)
+            .time_step(h)
+            .threads(1)
+            .build()
+            .unwrap();
+        let mut landed = 0;
+        let n = allocations_in(|| landed = mc.run_summary().unwrap().totals().tally.landed);
+        assert_eq!(landed, flights);
+        n
+    };
+    // 4× and 20× the steps; odd and even flight counts (the last flight flies alone)
+    let base = run(0.05, 41);
+    assert_eq!(run(0.0125, 41), base);
+    assert_eq!(run(0.0025, 41), base);
+    assert_eq!(run(0.0125, 40), base);
+    assert!(base < 100, "{base} allocations for one run");
+}
+
 #[test]
 fn the_counter_sees_allocations() {
     // the check above cannot pass vacuously: a Vec allocation is counted
