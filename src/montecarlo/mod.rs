@@ -7,6 +7,13 @@
 //! fixed-size chunks of the index range ([`DEFAULT_CHUNK_SIZE`] flights unless set), each chunk
 //! folded in index order and the chunks combined in index order, so summaries are bit-identical
 //! for any thread count too.
+//!
+//! ## Pairs
+//! Each thread flies two flights at a time, their right-hand sides evaluated side by side in
+//! the two lanes of an SSE2 register; a lane whose flight ends takes the next index. Every lane
+//! performs exactly the operations of the flight flown alone, so which flights share a register
+//! (it depends on the thread count and the flight lengths) never changes a result; a
+//! [`CoefficientModel`] that overrides [`CoefficientModel::coefficients_pair`] must keep that.
 
 mod outcome;
 mod summary;
