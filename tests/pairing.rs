@@ -18,22 +18,7 @@ use windborne::wind_speed::WindSpeedSampler;
 fn alone<C: CoefficientModel>(sc: &Scenario, coefficients: C, seed: u64, index: u64) -> (f64, Result<Impact>) {
     let mut rng = flight_rng(seed, index);
     let v_h = sc.wind_speed.sample_speed(&mut rng);
-    let mut sim = Simulation::builder()
-        .plate(sc.plate)
-        .initial_state(sc.initial_state)
-        .flight_wind_ratio(sc.flight_wind_ratio)
-        .gust(sc.gust.clone())
-        .coefficients(coefficients)
-        .environment(sc.environment)
-        .aero_options(sc.aero)
-        .time_step(sc.time_step)
-        .ground_height(sc.ground_height)
-        .time_limit(sc.time_limit)
-        .record_planes(&sc.planes)
-        .buildings(&sc.buildings)
-        .facades(&sc.facades)
-        .build()
-        .unwrap();
+    let mut sim = sc.simulation(coefficients).unwrap();
     let wind = MeanWind {
         reference_speed: v_h,
         flight_wind_ratio: sc.flight_wind_ratio,

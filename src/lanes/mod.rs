@@ -201,34 +201,20 @@ impl F2 {
     }
 }
 
-impl Add for F2 {
-    type Output = F2;
-    #[inline(always)]
-    fn add(self, o: F2) -> F2 {
-        F2(imp::add(self.0, o.0))
-    }
+/// The arithmetic operators of [`F2`], lane by lane.
+macro_rules! f2_operators {
+    ($($trait:ident $method:ident),*) => {$(
+        impl $trait for F2 {
+            type Output = F2;
+            #[inline(always)]
+            fn $method(self, o: F2) -> F2 {
+                F2(imp::$method(self.0, o.0))
+            }
+        }
+    )*};
 }
-impl Sub for F2 {
-    type Output = F2;
-    #[inline(always)]
-    fn sub(self, o: F2) -> F2 {
-        F2(imp::sub(self.0, o.0))
-    }
-}
-impl Mul for F2 {
-    type Output = F2;
-    #[inline(always)]
-    fn mul(self, o: F2) -> F2 {
-        F2(imp::mul(self.0, o.0))
-    }
-}
-impl Div for F2 {
-    type Output = F2;
-    #[inline(always)]
-    fn div(self, o: F2) -> F2 {
-        F2(imp::div(self.0, o.0))
-    }
-}
+f2_operators!(Add add, Sub sub, Mul mul, Div div);
+
 impl Neg for F2 {
     type Output = F2;
     #[inline(always)]

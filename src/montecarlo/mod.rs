@@ -310,22 +310,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     }
 
     fn simulation(&self) -> Result<Simulation<GustSpec, &C>> {
-        let s = &self.scenario;
-        Simulation::builder()
-            .plate(s.plate)
-            .initial_state(s.initial_state)
-            .flight_wind_ratio(s.flight_wind_ratio)
-            .gust(s.gust.clone())
-            .coefficients(&self.coefficients)
-            .environment(s.environment)
-            .aero_options(s.aero)
-            .time_step(s.time_step)
-            .ground_height(s.ground_height)
-            .time_limit(s.time_limit)
-            .record_planes(&s.planes)
-            .buildings(&s.buildings)
-            .facades(&s.facades)
-            .build()
+        self.scenario.simulation(&self.coefficients)
     }
 
     /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight

@@ -7,11 +7,12 @@ pub use kordi::{
     WindTunnelTargets, KORDI_ROWS, PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
 
+use crate::aero::CoefficientModel;
 use crate::environment::{AeroOptions, Environment};
 use crate::error::{non_negative, positive, Error, Result};
 use crate::gust::{GustModel, GustSpec};
 use crate::plate::Plate;
-use crate::simulation::{DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
+use crate::simulation::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
 use crate::state::RigidState;
 use crate::targets::{Building, Facade};
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
@@ -90,6 +91,29 @@ impl Scenario {
             });
         }
         Ok(())
+    }
+
+    /// A simulation of one flight of this scenario with the coefficient model `coefficients`:
+    /// its plate, start, flight-wind ratio, gusts, air, model switches, step, ground, time
+    /// limit, planes and targets. The wind speed is the builder's default (0) until
+    /// [`Simulation::restart`] gives the flight its V_H (the Monte Carlo engine draws it from
+    /// [`wind_speed`](Self::wind_speed)). Errors: the builder's validation.
+    pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<GustSpec, C>> {
+        Simulation::builder()
+            .plate(self.plate)
+            .initial_state(self.initial_state)
+            .flight_wind_ratio(self.flight_wind_ratio)
+            .gust(self.gust.clone())
+            .coefficients(coefficients)
+            .environment(self.environment)
+            .aero_options(self.aero)
+            .time_step(self.time_step)
+            .ground_height(self.ground_height)
+            .time_limit(self.time_limit)
+            .record_planes(&self.planes)
+            .buildings(&self.buildings)
+            .facades(&self.facades)
+            .build()
     }
 
     /// Everything but the suggested flight count (which a Monte Carlo builder may override).
