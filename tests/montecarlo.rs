@@ -280,3 +280,31 @@ fn quantiles_of_the_outcome_list_agree_with_the_streaming_extremes() {
     let below = run.outcomes.iter().filter(|o| o.v_mag < median).count();
     assert!((below as i64 - 250).abs() <= 1, "{below} of 500 below the median");
 }
+
+#[test]
+fn a_scenario_builds_its_flight_and_rejects_bad_parts() {
+    // the scenario's flight, restarted at a V_H, is the hand-built simulation of it
+    let sc = kordi_scenario(30.0).unwrap();
+    let mut sim = sc.simulation(windborne::aero::AnalyticPlate::default()).unwrap();
+    assert_eq!(sim.planes(), &[20.0, 30.0]);
+    assert_eq!(sim.time_step(), sc.time_step);
+    sim.restart(sc.initial_state, MeanWind::new(41.0), windborne::rng::flight_rng(1, 2))
+        .unwrap();
+    let by_hand = Simulation::builder()
+        .initial_state(sc.initial_state)
+        .wind_speed(41.0)
+        .gust(sc.gust.clone())
+        .rng(windborne::rng::flight_rng(1, 2))
+        .record_planes(&[20.0, 30.0])
+        .build()
+        .unwrap()
+        .run_to_impact()
+        .unwrap();
+    assert_eq!(sim.run_to_impact().unwrap(), by_hand);
+    let mut bad = sc;
+    bad.time_step = 0.0;
+    match bad.simulation(windborne::aero::AnalyticPlate::default()) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "time_step"),
+        other => panic!("{other:?}"),
+    }
+}
