@@ -12,6 +12,7 @@
 //! The polynomial coefficients come from Chebyshev fits computed once in 60-digit
 //! arithmetic (mpmath); the tests compare every function with libm, not with itself.
 
+use crate::lanes::F2;
 use std::f64::consts::FRAC_PI_4;
 
 /// tan(π/8) = √2 − 1, the sector boundary of the argument reduction.
@@ -80,7 +81,7 @@ pub(crate) fn div2(a0: f64, b0: f64, a1: f64, b1: f64) -> (f64, f64) {
 /// S(r) ≈ (e^r − 1 − r)/r² on |r| ≤ ln2/2, coefficients of r⁰…r⁹, from a Chebyshev fit in
 /// 60-digit arithmetic (mpmath `chebyfit`, 10 terms); the fit's error in r² S(r) is below
 /// 2e-17 e^r. They are close to the Taylor coefficients 1/2!, 1/3!, …, 1/11!.
-const EXP_S: [f64; 10] = [
+pub(crate) const EXP_S: [f64; 10] = [
     0.5000000000000001,
     0.16666666666666669,
     0.041666666666624164,
@@ -94,10 +95,10 @@ const EXP_S: [f64; 10] = [
 ];
 
 /// 1.5 · 2^52: adding it rounds x/ln2 to an integer held in the low mantissa bits.
-const EXP_SHIFT: f64 = 6_755_399_441_055_744.0;
+pub(crate) const EXP_SHIFT: f64 = 6_755_399_441_055_744.0;
 /// ln 2 in two parts; n · LN2_HI is exact for |n| < 2^21.
-const LN2_HI: f64 = f64::from_bits(0x3FE6_2E42_FEE0_0000);
-const LN2_LO: f64 = f64::from_bits(0x3DEA_39EF_3579_3C76);
+pub(crate) const LN2_HI: f64 = f64::from_bits(0x3FE6_2E42_FEE0_0000);
+pub(crate) const LN2_LO: f64 = f64::from_bits(0x3DEA_39EF_3579_3C76);
 /// Arguments up to this size take the fast path (2^n stays a normal number).
 pub(crate) const EXP_FAST: f64 = 708.0;
 
@@ -113,69 +114,8 @@ pub(crate) fn exp2(x0: f64, x1: f64) -> (f64, f64) {
     if !(x0.abs() <= EXP_FAST && x1.abs() <= EXP_FAST) {
         return (x0.exp(), x1.exp());
     }
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_mm_cvtsd_f64, _mm_set_pd, _mm_unpackhi_pd};
-        // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only move values
-        // between registers.
-        unsafe {
-            let e = exp_fast_m128(_mm_set_pd(x1, x0));
-            (_mm_cvtsd_f64(e), _mm_cvtsd_f64(_mm_unpackhi_pd(e, e)))
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        (exp_lane(x0), exp_lane(x1))
-    }
-}
-
-/// [`exp2`]'s fast path on the two lanes of one SSE2 register (both |x| ≤ 708): the
-/// operations of [`exp_lane`], in the same order, lane by lane.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(crate) fn exp_fast_m128(x: std::arch::x86_64::__m128d) -> std::arch::x86_64::__m128d {
-    use std::arch::x86_64::*;
-    // SAFETY: SSE2 is part of the x86-64 baseline; the intrinsics only compute on values in
-    // registers.
-    unsafe {
-        let c = |v: f64| _mm_set1_pd(v);
-        let t = _mm_add_pd(_mm_mul_pd(x, c(std::f64::consts::LOG2_E)), c(EXP_SHIFT));
-        let n = _mm_sub_pd(t, c(EXP_SHIFT));
-        let r = _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(n, c(LN2_HI))), _mm_mul_pd(n, c(LN2_LO)));
-        let r2 = _mm_mul_pd(r, r);
-        let r4 = _mm_mul_pd(r2, r2);
-        let r8 = _mm_mul_pd(r4, r4);
-        let pair = |a: f64, b: f64| _mm_add_pd(c(a), _mm_mul_pd(c(b), r));
-        let k = &EXP_S;
-        let q0 = _mm_add_pd(pair(k[0], k[1]), _mm_mul_pd(pair(k[2], k[3]), r2));
-        let q1 = _mm_add_pd(pair(k[4], k[5]), _mm_mul_pd(pair(k[6], k[7]), r2));
-        let s = _mm_add_pd(_mm_add_pd(q0, _mm_mul_pd(q1, r4)), _mm_mul_pd(pair(k[8], k[9]), r8));
-        let p = _mm_add_pd(c(1.0), _mm_add_pd(r, _mm_mul_pd(r2, s)));
-        // 2^n: (n + 1023) << 52, with n the low bits of t
-        let n_int = _mm_sub_epi64(_mm_castpd_si128(t), _mm_castpd_si128(c(EXP_SHIFT)));
-        let two_n = _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n_int, _mm_set1_epi64x(1023))));
-        _mm_mul_pd(p, two_n)
-    }
-}
-
-/// One lane of [`exp2`]'s fast path, the same operations in the same order (|x| ≤ 708).
-#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
-#[inline(always)]
-pub(crate) fn exp_lane(x: f64) -> f64 {
-    let t = x * std::f64::consts::LOG2_E + EXP_SHIFT;
-    let n = t - EXP_SHIFT;
-    let r = (x - n * LN2_HI) - n * LN2_LO;
-    let r2 = r * r;
-    let r4 = r2 * r2;
-    let r8 = r4 * r4;
-    let k = &EXP_S;
-    let pair = |a: f64, b: f64| a + b * r;
-    let q0 = pair(k[0], k[1]) + pair(k[2], k[3]) * r2;
-    let q1 = pair(k[4], k[5]) + pair(k[6], k[7]) * r2;
-    let s = (q0 + q1 * r4) + pair(k[8], k[9]) * r8;
-    let p = 1.0 + (r + r2 * s);
-    let n_int = (t.to_bits() as i64).wrapping_sub(EXP_SHIFT.to_bits() as i64);
-    p * f64::from_bits(((n_int + 1023) as u64) << 52)
+    let e = crate::lanes::exp_fast(F2::new(x0, x1)).to_array();
+    (e[0], e[1])
 }
 
 #[cfg(test)]
@@ -270,8 +210,8 @@ mod tests {
             let (ex, ey) = exp2(x, y);
             worst = worst.max(ulps(ex, x.exp())).max(ulps(ey, y.exp()));
             // each lane is exactly the scalar computation, whatever the other lane holds
-            assert_eq!(ex.to_bits(), exp_lane(x).to_bits());
-            assert_eq!(ey.to_bits(), exp_lane(y).to_bits());
+            assert_eq!(ex.to_bits(), crate::lanes::exp_fast(x).to_bits());
+            assert_eq!(ey.to_bits(), crate::lanes::exp_fast(y).to_bits());
             assert_eq!(exp2(y, x), (ey, ex));
         }
         for _ in 0..100_000 {

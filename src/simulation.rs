@@ -6,10 +6,11 @@ use crate::environment::{AeroOptions, Environment};
 use crate::error::{finite, finite_vec, positive, Error, Result};
 use crate::gust::{GustModel, NoGust, StageClock};
 use crate::impact::{Contact, Impact, PlaneCrossing, Surface};
+use crate::lanes::Pack;
 use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
 use crate::state::RigidState;
-use crate::stepper::{first_root, rk4_step, rk4_step_pair, HermiteSegment};
+use crate::stepper::{first_root, rk4_step, rk4_step_lanes, HermiteSegment};
 use crate::targets::{check_outside, Building, Facade, FacadePass};
 use crate::wind::MeanWind;
 
@@ -436,46 +437,46 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.step_end(t, next)
     }
 
-    /// One step of each of two flights of the same configuration (same plate, model, step
+    /// One step of each of `N` flights of the same configuration (same plate, model, step
     /// and targets; the Monte Carlo engine's clones of one prototype), their RK4 stages
-    /// evaluated side by side in two lanes. Each result is, bit for bit, what
-    /// [`advance`](Self::advance) gives for that flight alone; a flight that cannot step
-    /// (ended, time limit) returns its error and the other steps alone.
-    #[inline]
-    pub(crate) fn advance_pair(a: &mut Self, b: &mut Self) -> [Result<bool>; 2] {
-        let (ta, tb) = match (a.step_start(), b.step_start()) {
-            (Ok(ta), Ok(tb)) => (ta, tb),
-            (Err(e), Ok(_)) => return [Err(e), b.advance()],
-            (Ok(_), Err(e)) => return [a.advance(), Err(e)],
-            (Err(e), Err(f)) => return [Err(e), Err(f)],
-        };
-        let clocks = [a.step_index, b.step_index];
-        let (wind_a, wind_b) = (a.wind, b.wind);
-        let mut lanes = [(&mut a.gust, &mut a.rng), (&mut b.gust, &mut b.rng)];
-        let [na, nb] = rk4_step_pair(
-            &a.model,
-            [&a.state, &b.state],
-            [ta, tb],
-            a.h,
-            |j, stage, time, elapsed| {
-                let (gust, rng) = &mut lanes[j];
+    /// evaluated side by side in the lanes of `T`. Each result is, bit for bit, what
+    /// [`advance`](Self::advance) gives for that flight alone; if any flight cannot step
+    /// (ended, time limit), it returns its error and the others step alone.
+    #[inline(always)]
+    pub(crate) fn advance_lanes<T: Pack<N>, const N: usize>(mut sims: [&mut Self; N]) -> [Result<bool>; N] {
+        let mut t = [0.0; N];
+        for j in 0..N {
+            match sims[j].step_start() {
+                Ok(tj) => t[j] = tj,
+                // a flight that cannot step: the others step alone
+                Err(_) => return std::array::from_fn(|k| sims[k].advance()),
+            }
+        }
+        let h = sims[0].h;
+        let clocks: [(u64, MeanWind); N] = std::array::from_fn(|j| (sims[j].step_index, sims[j].wind));
+        let next = {
+            // disjoint borrows of each simulation: model and state (shared), gust and RNG
+            let mut lanes = sims.each_mut().map(|s| {
+                let s: &mut Self = s;
+                (&s.model, &s.state, &mut s.gust, &mut s.rng)
+            });
+            let model = lanes[0].0;
+            let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
+            rk4_step_lanes::<T, N, C>(model, states, t, h, |j, stage, time, elapsed| {
+                let (_, _, gust, rng) = &mut lanes[j];
                 let g = gust.gust(
                     StageClock {
-                        step: clocks[j],
+                        step: clocks[j].0,
                         stage,
                         time,
                         elapsed,
                     },
                     rng,
                 );
-                if j == 0 {
-                    wind_a.with_gust(g)
-                } else {
-                    wind_b.with_gust(g)
-                }
-            },
-        );
-        [a.step_end(ta, na), b.step_end(tb, nb)]
+                clocks[j].1.with_gust(g)
+            })
+        };
+        std::array::from_fn(|j| sims[j].step_end(t[j], next[j]))
     }
 
     /// The checks before a step; returns the step's start time.

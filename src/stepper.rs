@@ -2,7 +2,7 @@
 
 use crate::aero::CoefficientModel;
 use crate::dynamics::FlightModel;
-use crate::lanes::{Lane, LaneState, V3};
+use crate::lanes::{Lane, LaneState, Pack, V3};
 use crate::state::RigidState;
 use glam::DVec3;
 
@@ -26,20 +26,23 @@ pub fn rk4_step<C: CoefficientModel>(
     .into()
 }
 
-/// [`rk4_step`] for two flights of the same model side by side, lane j flying `states[j]`
-/// from time `t[j]` with the wind `wind(j, stage, stage_time, elapsed)`. Each flight's result
-/// is, bit for bit, what [`rk4_step`] gives for it alone (the same operations, lane by lane).
-#[inline]
-pub(crate) fn rk4_step_pair<C: CoefficientModel>(
+/// [`rk4_step`] for `N` flights of the same model side by side in the lanes of `T`, lane j
+/// flying `states[j]` from time `t[j]` with the wind `wind(j, stage, stage_time, elapsed)`.
+/// Each flight's result is, bit for bit, what [`rk4_step`] gives for it alone (the same
+/// operations, lane by lane).
+#[inline(always)]
+pub(crate) fn rk4_step_lanes<T: Pack<N>, const N: usize, C: CoefficientModel>(
     model: &FlightModel<C>,
-    states: [&RigidState; 2],
-    t: [f64; 2],
+    states: [&RigidState; N],
+    t: [f64; N],
     h: f64,
     mut wind: impl FnMut(usize, u8, f64, f64) -> DVec3,
-) -> [RigidState; 2] {
-    rk4_lanes(model, &LaneState::pack(states), h, |stage, c, elapsed| {
-        let time = |j: usize| if stage == 0 { t[j] } else { t[j] + c };
-        V3::pack([wind(0, stage, time(0), elapsed), wind(1, stage, time(1), elapsed)])
+) -> [RigidState; N] {
+    rk4_lanes::<T, C>(model, &LaneState::pack(states), h, |stage, c, elapsed| {
+        V3::pack(std::array::from_fn(|j| {
+            let time = if stage == 0 { t[j] } else { t[j] + c };
+            wind(j, stage, time, elapsed)
+        }))
     })
     .unpack()
 }
@@ -435,7 +438,8 @@ mod tests {
         b
     }
 
-    /// Two flights stepped side by side give, each, the bits of the step taken alone, for
+    /// Two (and, with AVX2, four) flights stepped side by side give, each, the bits of the
+    /// step taken alone, for
     /// the analytic plate (two-lane coefficients) and a table (the default pair hook), with
     /// every model switch on and off, at random states and at the branches' edges (flow
     /// along the normal, no relative flow, no rotation), and a NaN state in one lane does
@@ -486,14 +490,47 @@ mod tests {
                 ..random_state(rng)
             };
             states.extend([(along_normal, t), (still, t), (no_spin, t), (nan, t)]);
+            lanes_match::<crate::lanes::F2, 2, C>(model, &states, h, wind);
+            #[cfg(target_arch = "x86_64")]
+            if crate::montecarlo::Lanes::four_available() {
+                // SAFETY: AVX2 was detected just now.
+                unsafe { four_lanes_match(model, &states, h, wind) };
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2")]
+        fn four_lanes_match<C: CoefficientModel>(
+            model: &FlightModel<C>,
+            states: &[(RigidState, f64)],
+            h: f64,
+            wind: impl Fn(u8, f64, f64) -> DVec3 + Copy,
+        ) {
+            lanes_match::<crate::lanes::F4, 4, C>(model, states, h, wind);
+        }
+        #[inline(always)]
+        fn lanes_match<T: Pack<N>, const N: usize, C: CoefficientModel>(
+            model: &FlightModel<C>,
+            states: &[(RigidState, f64)],
+            h: f64,
+            wind: impl Fn(u8, f64, f64) -> DVec3 + Copy,
+        ) {
             for k in 0..states.len() {
-                let ((a, ta), (b, tb)) = (states[k], states[(k * 31 + 7) % states.len()]);
-                let pair = rk4_step_pair(model, [&a, &b], [ta, tb], h, |_, stage, time, elapsed| {
-                    wind(stage, time, elapsed)
-                });
-                for (j, (s, t)) in [(a, ta), (b, tb)].into_iter().enumerate() {
+                let group: [(RigidState, f64); N] =
+                    std::array::from_fn(|j| states[(k * (31 * j + 1) + 7 * j) % states.len()]);
+                let stepped = rk4_step_lanes::<T, N, C>(
+                    model,
+                    group.each_ref().map(|g| &g.0),
+                    group.map(|g| g.1),
+                    h,
+                    |_, stage, time, elapsed| wind(stage, time, elapsed),
+                );
+                for (j, (s, t)) in group.into_iter().enumerate() {
                     let alone = rk4_step(model, &s, t, h, wind);
-                    assert_eq!(state_bits(&pair[j]), state_bits(&alone), "case {k}, lane {j}: {s:?}");
+                    assert_eq!(
+                        state_bits(&stepped[j]),
+                        state_bits(&alone),
+                        "case {k}, lane {j} of {N}: {s:?}"
+                    );
                 }
             }
         }

@@ -1,11 +1,12 @@
-//! The Monte Carlo engine flies flights two at a time, their derivatives side by side in the
-//! two lanes of an SSE2 register. A flight's result must not depend on that: every outcome
-//! must be, bit for bit, the flight flown alone with `Simulation` from the same draws.
+//! The Monte Carlo engine flies flights two or four at a time, their derivatives side by side
+//! in the lanes of an SSE2 or AVX register. A flight's result must not depend on that: every
+//! outcome must be, bit for bit, the flight flown alone with `Simulation` from the same draws,
+//! for every lane width and thread count.
 
 use glam::DVec3;
 use windborne::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
 use windborne::gust::{GustSpec, OuGust};
-use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
+use windborne::montecarlo::{FailureKind, Lanes, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
 use windborne::rng::flight_rng;
 use windborne::scenario::{kordi_scenario, Scenario};
@@ -73,17 +74,30 @@ fn check<C: CoefficientModel + Clone>(
     (landed, failed)
 }
 
+/// The lane widths this CPU can run.
+fn widths() -> Vec<Lanes> {
+    let mut w = vec![Lanes::One, Lanes::Two, Lanes::Auto];
+    if Lanes::four_available() {
+        w.push(Lanes::Four);
+    } else {
+        eprintln!("this CPU has no AVX2: four lanes not tested here");
+    }
+    w
+}
+
 fn run<C: CoefficientModel + Clone>(
     sc: &Scenario,
     coefficients: C,
     flights: u64,
     seed: u64,
     threads: usize,
+    lanes: Lanes,
 ) -> MonteCarloRun {
     MonteCarlo::builder(sc.clone())
         .flights(flights)
         .seed(seed)
         .threads(threads)
+        .lanes(lanes)
         .coefficients(coefficients)
         .build()
         .unwrap()
@@ -97,10 +111,12 @@ fn paired_flights_are_the_flights_flown_alone() {
     // (the parallel engine pairs different neighbours than the one-thread one at task ends)
     for direction in [0.0, 30.0, 90.0] {
         let sc = kordi_scenario(direction).unwrap();
-        for threads in [1, 2] {
-            let r = run(&sc, AnalyticPlate::default(), 157, 7, threads);
-            let (landed, _) = check(&sc, AnalyticPlate::default(), 7, &r);
-            assert!(landed > 150, "{direction}°: {landed}");
+        for lanes in widths() {
+            for threads in [1, 2] {
+                let r = run(&sc, AnalyticPlate::default(), 157, 7, threads, lanes);
+                let (landed, _) = check(&sc, AnalyticPlate::default(), 7, &r);
+                assert!(landed > 150, "{direction}°, {lanes:?}: {landed}");
+            }
         }
     }
 }
@@ -117,14 +133,28 @@ fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
     sc.gust = GustSpec::OrnsteinUhlenbeck(OuGust::new(DVec3::new(0.1, 0.15, 0.15), DVec3::splat(0.3)).unwrap());
     let axis = CoefficientTable::uniform_axis(2.0);
     let table = CoefficientTable::sample(&AnalyticPlate::default(), &sc.plate, &axis, &axis).unwrap();
-    let r = run(&sc, AnalyticPlate::default(), 201, 3, 2);
-    let (landed, failed) = check(&sc, AnalyticPlate::default(), 3, &r);
-    let hits = r.outcomes.iter().filter(|o| o.surface != Surface::Ground).count();
-    let passes: usize = r.outcomes.iter().map(|o| o.facade_passes.len()).sum();
-    assert!(
-        landed > 20 && failed > 20 && hits > 5 && passes > 5,
-        "{landed} {failed} {hits} {passes}"
-    );
-    let r = run(&sc, &table, 101, 4, 1);
-    check(&sc, &table, 4, &r);
+    for lanes in widths() {
+        let r = run(&sc, AnalyticPlate::default(), 201, 3, 2, lanes);
+        let (landed, failed) = check(&sc, AnalyticPlate::default(), 3, &r);
+        let hits = r.outcomes.iter().filter(|o| o.surface != Surface::Ground).count();
+        let passes: usize = r.outcomes.iter().map(|o| o.facade_passes.len()).sum();
+        assert!(
+            landed > 20 && failed > 20 && hits > 5 && passes > 5,
+            "{lanes:?}: {landed} {failed} {hits} {passes}"
+        );
+        let r = run(&sc, &table, 101, 4, 1, lanes);
+        check(&sc, &table, 4, &r);
+    }
+}
+
+#[test]
+fn four_lanes_without_avx2_is_a_typed_error() {
+    let b = MonteCarlo::builder(kordi_scenario(0.0).unwrap()).lanes(Lanes::Four);
+    match (Lanes::four_available(), b.build()) {
+        (true, r) => assert!(r.is_ok()),
+        (false, Err(windborne::Error::InvalidParameter { name, value, .. })) => {
+            assert_eq!((name, value), ("lanes", 4.0))
+        }
+        (false, r) => panic!("{r:?}"),
+    }
 }

@@ -44,15 +44,15 @@ pub trait CoefficientModel: Send + Sync {
 macro_rules! forward_coefficient_model {
     ($($ty:ty),*) => {$(
         impl<T: CoefficientModel + ?Sized> CoefficientModel for $ty {
-            #[inline]
+            #[inline(always)]
             fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
                 (**self).coefficients(epsilon, gamma, aspect_ratio)
             }
-            #[inline]
+            #[inline(always)]
             fn uses_tilt(&self) -> bool {
                 (**self).uses_tilt()
             }
-            #[inline]
+            #[inline(always)]
             fn coefficients_pair(
                 &self,
                 epsilon: [f64; 2],

@@ -4,7 +4,7 @@ use super::coefficients::{lift_slope, lift_slope_lanes, CoefficientModel};
 use super::flow::FlowAngles;
 use super::sgn;
 use crate::environment::{AeroOptions, Environment};
-use crate::lanes::{Lane, V3};
+use crate::lanes::{lane_pick, Lane, V3};
 use crate::plate::Plate;
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
@@ -133,13 +133,14 @@ pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     // s = 0: ε = π/2, γ = 0, so b = l_Z (N/s → l_Z); N and s² are replaced so AR stays b²/A.
     let s_dir = s2_dir.sqrt();
     let off_normal = s2_dir.gt(zero);
-    let (epsilon, n_dir, s2_ar) = T::pick(
+    let (epsilon, n_dir, s2_ar) = lane_pick!(
+        T,
         off_normal,
-        || (T::atan2_first_quadrant(ax, s_dir), l_z * ay + l_y * az, s2_dir),
-        || (T::splat(FRAC_PI_2), l_z, T::splat(1.0)),
+        (T::atan2_first_quadrant(ax, s_dir), l_z * ay + l_y * az, s2_dir),
+        (T::splat(FRAC_PI_2), l_z, T::splat(1.0))
     );
     let gamma = if coefficients.uses_tilt() {
-        T::pick(off_normal, || T::atan2_first_quadrant(az, ay), || zero)
+        lane_pick!(T, off_normal, T::atan2_first_quadrant(az, ay), zero)
     } else {
         T::splat(f64::NAN)
     };
@@ -159,10 +160,11 @@ pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     // |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) and c/s = A/N, in one two-lane division
     let (arg, chord_over_s) = T::div_pair(p.abs() * area * (s_dir * scale), T::splat(2.0) * n * v2 * v2, area, n);
     let delta = if options.rotational_normal_force {
-        T::pick(
+        lane_pick!(
+            T,
             in_plane,
-            || p.sgn() * lift_slope_lanes(aspect_ratio) * arg.min(T::splat(0.4)),
-            || zero,
+            p.sgn() * lift_slope_lanes(aspect_ratio) * arg.min(T::splat(0.4)),
+            zero
         )
     } else {
         zero
@@ -172,7 +174,7 @@ pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     if options.centre_of_pressure_moment {
         // r_cp = h c (0, u_Y, u_Z)/s = h (A/N) (0, u_Y, u_Z)
         let d = h * chord_over_s * f_x;
-        moment = T::pick(in_plane, || moment + V3::new(zero, uz * d, -uy * d), || moment);
+        moment = lane_pick!(T, in_plane, moment + V3::new(zero, uz * d, -uy * d), moment);
     }
     if options.damping_moment {
         // M_D = C_DM ½ρA ℓ² (V + |ω| ℓ/2) ω, the constant factors grouped

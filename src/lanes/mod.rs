@@ -10,7 +10,9 @@
 //! The point of two lanes is the divider: a derivative needs nine divisions and square
 //! roots, and on x86-64 a two-lane `divpd`/`sqrtpd` costs what a scalar one costs.
 
-use crate::elementary::{atan2_first_quadrant, div2, exp2, ATAN_Q, EXP_FAST, TAN_PI_8};
+use crate::elementary::{
+    atan2_first_quadrant, div2, exp2, ATAN_Q, EXP_FAST, EXP_S, EXP_SHIFT, LN2_HI, LN2_LO, TAN_PI_8,
+};
 use std::f64::consts::FRAC_PI_4;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -33,13 +35,20 @@ pub(crate) trait Lane:
     fn min(self, other: Self) -> Self;
     /// self > other.
     fn gt(self, other: Self) -> Self::Mask;
+    /// self ≤ other.
+    fn le(self, other: Self) -> Self::Mask;
+    /// True when every lane of `mask` is.
+    fn all(mask: Self::Mask) -> bool;
+    /// 2ⁿ from t = x/ln2 + 1.5·2⁵² rounded (n in the low bits of t): the bits
+    /// (n + 1023) << 52, by 64-bit integer arithmetic on the bits of t.
+    fn two_pow_shifted(t: Self) -> Self;
     /// Both masks.
     fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// `if mask { a } else { b }`, lane by lane.
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
-    /// `if mask { a() } else { b() }` for a value made of lanes: `f64` evaluates only the
-    /// chosen closure (a branch), [`F2`] evaluates both and selects lane by lane.
-    fn pick<R: Pick<Self>>(mask: Self::Mask, a: impl FnOnce() -> R, b: impl FnOnce() -> R) -> R;
+    /// Whether `mask` holds in every lane, in none, or in some (`f64`: never `Some`). The
+    /// [`lane_pick!`] macro branches on it.
+    fn decide(mask: Self::Mask) -> Decided;
     /// [`crate::aero::sgn`]: 1, −1 or 0 (NaN → 0).
     fn sgn(self) -> Self;
     /// [`atan2_first_quadrant`] lane by lane.
@@ -80,6 +89,19 @@ impl Lane for f64 {
         self > other
     }
     #[inline(always)]
+    fn le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn all(mask: bool) -> bool {
+        mask
+    }
+    #[inline(always)]
+    fn two_pow_shifted(t: Self) -> Self {
+        let n = (t.to_bits() as i64).wrapping_sub(EXP_SHIFT.to_bits() as i64);
+        f64::from_bits(((n + 1023) as u64) << 52)
+    }
+    #[inline(always)]
     fn and(a: bool, b: bool) -> bool {
         a && b
     }
@@ -92,11 +114,11 @@ impl Lane for f64 {
         }
     }
     #[inline(always)]
-    fn pick<R: Pick<Self>>(mask: bool, a: impl FnOnce() -> R, b: impl FnOnce() -> R) -> R {
+    fn decide(mask: bool) -> Decided {
         if mask {
-            a()
+            Decided::All
         } else {
-            b()
+            Decided::None
         }
     }
     #[inline(always)]
@@ -127,7 +149,54 @@ impl Lane for f64 {
     }
 }
 
-/// A value made of lanes that [`Lane::pick`] can choose between.
+/// A lane type of `N` lanes, built from and split into `N` numbers.
+pub(crate) trait Pack<const N: usize>: Lane {
+    /// Lane j from `v[j]`.
+    fn pack(v: [f64; N]) -> Self;
+    /// The lanes.
+    fn unpack(self) -> [f64; N];
+}
+
+impl Pack<1> for f64 {
+    #[inline(always)]
+    fn pack(v: [f64; 1]) -> Self {
+        v[0]
+    }
+    #[inline(always)]
+    fn unpack(self) -> [f64; 1] {
+        [self]
+    }
+}
+
+/// How a mask holds over the lanes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Decided {
+    /// In every lane.
+    All,
+    /// In no lane.
+    None,
+    /// In some lanes only.
+    Some,
+}
+
+/// `if mask { a } else { b }` over lanes, for a value made of lanes (a [`Pick`]): evaluates
+/// only `a` when the mask holds in every lane, only `b` when in none (for `f64` this is the
+/// plain branch), and both, selected lane by lane, otherwise. A macro rather than a function
+/// taking closures: a closure is compiled without the target features of the function it is
+/// inlined into, which would keep four-lane AVX code out of line.
+macro_rules! lane_pick {
+    ($t:ty, $mask:expr, $a:expr, $b:expr) => {{
+        let mask = $mask;
+        match <$t as $crate::lanes::Lane>::decide(mask) {
+            $crate::lanes::Decided::All => $a,
+            $crate::lanes::Decided::None => $b,
+            $crate::lanes::Decided::Some => $crate::lanes::Pick::<$t>::choose(mask, $a, $b),
+        }
+    }};
+}
+pub(crate) use lane_pick;
+
+/// A value made of lanes that [`lane_pick!`] can choose between.
 pub(crate) trait Pick<T: Lane> {
     /// Lane-wise `if mask { a } else { b }`.
     fn choose(mask: T::Mask, a: Self, b: Self) -> Self;
@@ -179,146 +248,245 @@ pub(crate) fn atan_reduced<T: Lane>(u: T, base: T) -> T {
     base + (u + (u * z) * poly)
 }
 
-/// Two f64 lanes. On x86-64 one SSE2 register; elsewhere two scalars with the same
-/// per-lane arithmetic.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct F2(imp::V);
+/// [`atan2_first_quadrant`] with the sectors as selects: each lane divides the numerator and
+/// denominator its branch would have chosen.
+#[inline(always)]
+fn atan2_by_select<T: Lane>(a: T, b: T) -> T {
+    let t = T::splat(TAN_PI_8);
+    let low = a.le(b * t); // θ ≤ π/8
+    let high = b.le(a * t); // θ ≥ 3π/8
+    let num = T::select(low, a, T::select(high, -b, a - b));
+    let den = T::select(low, b, T::select(high, a, a + b));
+    let base = T::select(
+        low,
+        T::splat(0.0),
+        T::select(high, T::splat(2.0 * FRAC_PI_4), T::splat(FRAC_PI_4)),
+    );
+    atan_reduced(num / den, base)
+}
 
-/// A mask of two lanes (all bits set = true).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct M2(imp::V);
+/// [`crate::aero::sgn`] as selects.
+#[inline(always)]
+fn sgn_by_select<T: Lane>(x: T) -> T {
+    let zero = T::splat(0.0);
+    T::select(x.gt(zero), T::splat(1.0), T::select(zero.gt(x), T::splat(-1.0), zero))
+}
+
+/// e^x for |x| ≤ 708, lane by lane: x = n ln2 + r with n = round(x/ln2) (Cody–Waite, ln2 in
+/// two parts), e^r = 1 + r + r² S(r) by Estrin's scheme, times 2ⁿ assembled from its bits.
+/// The fast path of [`exp2`] (which runs it on [`F2`]); maximum error about 1 ulp.
+#[inline(always)]
+pub(crate) fn exp_fast<T: Lane>(x: T) -> T {
+    let c = T::splat;
+    let t = x * c(std::f64::consts::LOG2_E) + c(EXP_SHIFT);
+    let n = t - c(EXP_SHIFT);
+    let r = (x - n * c(LN2_HI)) - n * c(LN2_LO);
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    let pair = |a: f64, b: f64| c(a) + c(b) * r;
+    let k = &EXP_S;
+    let q0 = pair(k[0], k[1]) + pair(k[2], k[3]) * r2;
+    let q1 = pair(k[4], k[5]) + pair(k[6], k[7]) * r2;
+    let s = (q0 + q1 * r4) + pair(k[8], k[9]) * r8;
+    let p = c(1.0) + (r + r2 * s);
+    p * T::two_pow_shifted(t)
+}
+
+/// (e^x₀, e^x₁) for `N` flights, flight j taking [`exp2`]'s fast path iff both of its
+/// arguments do there (and both from libm otherwise, as [`exp2`] does).
+#[inline(always)]
+fn exp_pair_by_flight<T: Pack<N>, const N: usize>(x0: T, x1: T) -> (T, T) {
+    let limit = T::splat(EXP_FAST);
+    if T::all(T::and(x0.abs().le(limit), x1.abs().le(limit))) {
+        (exp_fast(x0), exp_fast(x1))
+    } else {
+        let (a, b) = (x0.unpack(), x1.unpack());
+        let e: [(f64, f64); N] = std::array::from_fn(|j| exp2(a[j], b[j]));
+        (T::pack(e.map(|e| e.0)), T::pack(e.map(|e| e.1)))
+    }
+}
+
+/// C_N and h of `model` for `N` (even) lanes, through its two-lane hook.
+#[inline(always)]
+fn coefficients_by_pairs<T: Pack<N>, const N: usize, C: crate::aero::CoefficientModel + ?Sized>(
+    model: &C,
+    epsilon: T,
+    gamma: T,
+    aspect_ratio: T,
+) -> (T, T) {
+    let (e, g, a) = (epsilon.unpack(), gamma.unpack(), aspect_ratio.unpack());
+    let (mut n, mut h) = ([0.0; N], [0.0; N]);
+    for k in (0..N).step_by(2) {
+        let c = model.coefficients_pair([e[k], e[k + 1]], [g[k], g[k + 1]], [a[k], a[k + 1]]);
+        (n[k], n[k + 1]) = (c[0].normal, c[1].normal);
+        (h[k], h[k + 1]) = (c[0].centre_of_pressure, c[1].centre_of_pressure);
+    }
+    (T::pack(n), T::pack(h))
+}
+
+/// A vector lane type over a backend module `$imp` (which provides the same functions for
+/// each width): the operators, [`Lane`] and [`Pack`].
+macro_rules! vector_lane {
+    ($name:ident, $mask:ident, $imp:ident, $n:literal, $doc:literal) => {
+        #[doc = $doc]
+        #[derive(Clone, Copy, Debug)]
+        pub(crate) struct $name($imp::V);
+
+        /// A mask of lanes (all bits set = true).
+        #[derive(Clone, Copy, Debug)]
+        pub(crate) struct $mask($imp::V);
+
+        vector_lane!(@ops $name, $imp, Add add, Sub sub, Mul mul, Div div);
+
+        impl Neg for $name {
+            type Output = $name;
+            #[inline(always)]
+            fn neg(self) -> $name {
+                $name($imp::xor(self.0, $imp::splat(-0.0)))
+            }
+        }
+
+        impl Lane for $name {
+            type Mask = $mask;
+            #[inline(always)]
+            fn splat(v: f64) -> Self {
+                $name($imp::splat(v))
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $name($imp::andnot($imp::splat(-0.0), self.0))
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $name($imp::sqrt(self.0))
+            }
+            /// `minpd` returns its second operand when either is NaN, as `f64::min` does for
+            /// a non-NaN `other`.
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                $name($imp::min(self.0, other.0))
+            }
+            #[inline(always)]
+            fn gt(self, other: Self) -> $mask {
+                $mask($imp::gt(self.0, other.0))
+            }
+            #[inline(always)]
+            fn le(self, other: Self) -> $mask {
+                $mask($imp::le(self.0, other.0))
+            }
+            #[inline(always)]
+            fn and(a: $mask, b: $mask) -> $mask {
+                $mask($imp::and(a.0, b.0))
+            }
+            #[inline(always)]
+            fn all(mask: $mask) -> bool {
+                $imp::all(mask.0)
+            }
+            #[inline(always)]
+            fn two_pow_shifted(t: Self) -> Self {
+                $name($imp::two_pow_shifted(t.0))
+            }
+            #[inline(always)]
+            fn select(mask: $mask, a: Self, b: Self) -> Self {
+                $name($imp::or($imp::and(mask.0, a.0), $imp::andnot(mask.0, b.0)))
+            }
+            #[inline(always)]
+            fn decide(mask: $mask) -> Decided {
+                match $imp::movemask(mask.0) {
+                    0 => Decided::None,
+                    m if m == (1 << $n) - 1 => Decided::All,
+                    _ => Decided::Some,
+                }
+            }
+            #[inline(always)]
+            fn sgn(self) -> Self {
+                sgn_by_select(self)
+            }
+            #[inline(always)]
+            fn atan2_first_quadrant(a: Self, b: Self) -> Self {
+                atan2_by_select(a, b)
+            }
+            #[inline(always)]
+            fn div_pair(a0: Self, b0: Self, a1: Self, b1: Self) -> (Self, Self) {
+                (a0 / b0, a1 / b1)
+            }
+            #[inline(always)]
+            fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
+                exp_pair_by_flight::<Self, $n>(x0, x1)
+            }
+            #[inline(always)]
+            fn coefficients<C: crate::aero::CoefficientModel + ?Sized>(
+                model: &C,
+                epsilon: Self,
+                gamma: Self,
+                aspect_ratio: Self,
+            ) -> (Self, Self) {
+                coefficients_by_pairs::<Self, $n, C>(model, epsilon, gamma, aspect_ratio)
+            }
+        }
+
+        impl Pack<$n> for $name {
+            #[inline(always)]
+            fn pack(v: [f64; $n]) -> Self {
+                $name($imp::from_array(v))
+            }
+            #[inline(always)]
+            fn unpack(self) -> [f64; $n] {
+                $imp::to_array(self.0)
+            }
+        }
+    };
+    (@ops $name:ident, $imp:ident, $($trait:ident $method:ident),*) => {$(
+        impl $trait for $name {
+            type Output = $name;
+            #[inline(always)]
+            fn $method(self, o: $name) -> $name {
+                $name($imp::$method(self.0, o.0))
+            }
+        }
+    )*};
+}
+
+vector_lane!(
+    F2,
+    M2,
+    imp2,
+    2,
+    "Two f64 lanes: on x86-64 one SSE2 register, elsewhere two scalars with the same per-lane arithmetic."
+);
 
 impl F2 {
     /// (lane 0, lane 1).
     #[inline(always)]
     pub(crate) fn new(a: f64, b: f64) -> Self {
-        F2(imp::new(a, b))
+        F2::pack([a, b])
     }
     /// [lane 0, lane 1].
     #[inline(always)]
     pub(crate) fn to_array(self) -> [f64; 2] {
-        imp::to_array(self.0)
-    }
-}
-
-/// The arithmetic operators of [`F2`], lane by lane.
-macro_rules! f2_operators {
-    ($($trait:ident $method:ident),*) => {$(
-        impl $trait for F2 {
-            type Output = F2;
-            #[inline(always)]
-            fn $method(self, o: F2) -> F2 {
-                F2(imp::$method(self.0, o.0))
-            }
-        }
-    )*};
-}
-f2_operators!(Add add, Sub sub, Mul mul, Div div);
-
-impl Neg for F2 {
-    type Output = F2;
-    #[inline(always)]
-    fn neg(self) -> F2 {
-        F2(imp::xor(self.0, imp::splat(-0.0)))
-    }
-}
-
-impl Lane for F2 {
-    type Mask = M2;
-    #[inline(always)]
-    fn splat(v: f64) -> Self {
-        F2(imp::splat(v))
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        F2(imp::andnot(imp::splat(-0.0), self.0))
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        F2(imp::sqrt(self.0))
-    }
-    #[inline(always)]
-    fn min(self, other: Self) -> Self {
-        // minpd returns its second operand when either is NaN, as f64::min does for a
-        // non-NaN `other`
-        F2(imp::min(self.0, other.0))
-    }
-    #[inline(always)]
-    fn gt(self, other: Self) -> M2 {
-        M2(imp::gt(self.0, other.0))
-    }
-    #[inline(always)]
-    fn and(a: M2, b: M2) -> M2 {
-        M2(imp::and(a.0, b.0))
-    }
-    #[inline(always)]
-    fn select(mask: M2, a: Self, b: Self) -> Self {
-        F2(imp::or(imp::and(mask.0, a.0), imp::andnot(mask.0, b.0)))
-    }
-    #[inline(always)]
-    fn pick<R: Pick<Self>>(mask: M2, a: impl FnOnce() -> R, b: impl FnOnce() -> R) -> R {
-        R::choose(mask, a(), b())
-    }
-    #[inline(always)]
-    fn sgn(self) -> Self {
-        let zero = F2::splat(0.0);
-        F2::select(
-            self.gt(zero),
-            F2::splat(1.0),
-            F2::select(zero.gt(self), F2::splat(-1.0), zero),
-        )
-    }
-    /// The scalar function's sectors as selects: each lane divides the numerator and
-    /// denominator its branch would have chosen.
-    #[inline(always)]
-    fn atan2_first_quadrant(a: Self, b: Self) -> Self {
-        let t = F2::splat(TAN_PI_8);
-        let low = M2(imp::le(a.0, (b * t).0)); // θ ≤ π/8
-        let high = M2(imp::le(b.0, (a * t).0)); // θ ≥ 3π/8
-        let num = F2::select(low, a, F2::select(high, -b, a - b));
-        let den = F2::select(low, b, F2::select(high, a, a + b));
-        let base = F2::select(
-            low,
-            F2::splat(0.0),
-            F2::select(high, F2::splat(2.0 * FRAC_PI_4), F2::splat(FRAC_PI_4)),
-        );
-        atan_reduced(num / den, base)
-    }
-    #[inline(always)]
-    fn div_pair(a0: Self, b0: Self, a1: Self, b1: Self) -> (Self, Self) {
-        (a0 / b0, a1 / b1)
-    }
-    /// Flight j takes the fast path iff both of its arguments do in [`exp2`].
-    #[inline(always)]
-    fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
-        let limit = F2::splat(EXP_FAST);
-        let fast = imp::all(imp::and(imp::le(x0.abs().0, limit.0), imp::le(x1.abs().0, limit.0)));
-        if fast {
-            (F2(imp::exp_fast(x0.0)), F2(imp::exp_fast(x1.0)))
-        } else {
-            let ([a0, a1], [b0, b1]) = (x0.to_array(), x1.to_array());
-            let (e0, f0) = exp2(a0, b0);
-            let (e1, f1) = exp2(a1, b1);
-            (F2::new(e0, e1), F2::new(f0, f1))
-        }
-    }
-    #[inline(always)]
-    fn coefficients<C: crate::aero::CoefficientModel + ?Sized>(
-        model: &C,
-        epsilon: Self,
-        gamma: Self,
-        aspect_ratio: Self,
-    ) -> (Self, Self) {
-        let [c0, c1] = model.coefficients_pair(epsilon.to_array(), gamma.to_array(), aspect_ratio.to_array());
-        (
-            F2::new(c0.normal, c1.normal),
-            F2::new(c0.centre_of_pressure, c1.centre_of_pressure),
-        )
+        self.unpack()
     }
 }
 
 #[cfg(target_arch = "x86_64")]
-mod imp {
+vector_lane!(
+    F4,
+    M4,
+    imp4,
+    4,
+    "Four f64 lanes in one AVX register. Only ever created inside functions compiled with AVX2 that run after `is_x86_feature_detected!(\"avx2\")` (the Monte Carlo engine's four-lane driver): its operations execute AVX instructions."
+);
+
+/// 2ⁿ from the bits of t, one lane (the integer part of [`exp_fast`]).
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn two_pow_lane(t: f64) -> f64 {
+    <f64 as Lane>::two_pow_shifted(t)
+}
+
+#[cfg(target_arch = "x86_64")]
+mod imp2 {
     //! SSE2 (part of the x86-64 baseline): every intrinsic below is always available and
     //! only computes on values in registers, so each `unsafe` block is sound.
     use std::arch::x86_64::*;
@@ -348,14 +516,14 @@ mod imp {
         xor(a, b) => _mm_xor_pd;
     }
     #[inline(always)]
-    pub(super) fn new(a: f64, b: f64) -> V {
-        // SAFETY: SSE2 baseline.
-        unsafe { _mm_set_pd(b, a) }
-    }
-    #[inline(always)]
     pub(super) fn splat(v: f64) -> V {
         // SAFETY: SSE2 baseline.
         unsafe { _mm_set1_pd(v) }
+    }
+    #[inline(always)]
+    pub(super) fn from_array(v: [f64; 2]) -> V {
+        // SAFETY: SSE2 baseline.
+        unsafe { _mm_set_pd(v[1], v[0]) }
     }
     #[inline(always)]
     pub(super) fn to_array(v: V) -> [f64; 2] {
@@ -364,17 +532,94 @@ mod imp {
     }
     #[inline(always)]
     pub(super) fn all(m: V) -> bool {
-        // SAFETY: SSE2 baseline.
-        unsafe { _mm_movemask_pd(m) == 3 }
+        movemask(m) == 3
     }
     #[inline(always)]
-    pub(super) fn exp_fast(x: V) -> V {
-        crate::elementary::exp_fast_m128(x)
+    pub(super) fn movemask(m: V) -> i32 {
+        // SAFETY: SSE2 baseline.
+        unsafe { _mm_movemask_pd(m) }
+    }
+    #[inline(always)]
+    pub(super) fn two_pow_shifted(t: V) -> V {
+        // SAFETY: SSE2 baseline (64-bit integer lanes are SSE2 too).
+        unsafe {
+            let shift = _mm_castpd_si128(_mm_set1_pd(super::EXP_SHIFT));
+            let n = _mm_sub_epi64(_mm_castpd_si128(t), shift);
+            _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n, _mm_set1_epi64x(1023))))
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod imp4 {
+    //! AVX and AVX2. Soundness: these functions are only inlined into, and only run from,
+    //! the Monte Carlo engine's `#[target_feature(enable = "avx2")]` driver, which is only
+    //! called after `is_x86_feature_detected!("avx2")` (see `MonteCarlo::fill`).
+    use std::arch::x86_64::*;
+    pub(super) type V = __m256d;
+
+    macro_rules! avx {
+        ($($name:ident($($a:ident),*) => $f:expr;)*) => {$(
+            #[inline(always)]
+            pub(super) fn $name($($a: V),*) -> V {
+                // SAFETY: AVX2 is present (see the module docs).
+                unsafe { $f($($a),*) }
+            }
+        )*};
+    }
+    avx! {
+        add(a, b) => _mm256_add_pd;
+        sub(a, b) => _mm256_sub_pd;
+        mul(a, b) => _mm256_mul_pd;
+        div(a, b) => _mm256_div_pd;
+        sqrt(a) => _mm256_sqrt_pd;
+        min(a, b) => _mm256_min_pd;
+        gt(a, b) => _mm256_cmp_pd::<_CMP_GT_OS>;
+        le(a, b) => _mm256_cmp_pd::<_CMP_LE_OS>;
+        and(a, b) => _mm256_and_pd;
+        andnot(a, b) => _mm256_andnot_pd;
+        or(a, b) => _mm256_or_pd;
+        xor(a, b) => _mm256_xor_pd;
+    }
+    #[inline(always)]
+    pub(super) fn splat(v: f64) -> V {
+        // SAFETY: AVX2 is present (see the module docs).
+        unsafe { _mm256_set1_pd(v) }
+    }
+    #[inline(always)]
+    pub(super) fn from_array(v: [f64; 4]) -> V {
+        // SAFETY: AVX2 is present (see the module docs).
+        unsafe { _mm256_set_pd(v[3], v[2], v[1], v[0]) }
+    }
+    #[inline(always)]
+    pub(super) fn to_array(v: V) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        // SAFETY: AVX2 is present; the store writes the 4 f64 of `out`.
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr(), v) };
+        out
+    }
+    #[inline(always)]
+    pub(super) fn all(m: V) -> bool {
+        movemask(m) == 15
+    }
+    #[inline(always)]
+    pub(super) fn movemask(m: V) -> i32 {
+        // SAFETY: AVX2 is present (see the module docs).
+        unsafe { _mm256_movemask_pd(m) }
+    }
+    #[inline(always)]
+    pub(super) fn two_pow_shifted(t: V) -> V {
+        // SAFETY: AVX2 is present (see the module docs).
+        unsafe {
+            let shift = _mm256_castpd_si256(_mm256_set1_pd(super::EXP_SHIFT));
+            let n = _mm256_sub_epi64(_mm256_castpd_si256(t), shift);
+            _mm256_castsi256_pd(_mm256_slli_epi64::<52>(_mm256_add_epi64(n, _mm256_set1_epi64x(1023))))
+        }
     }
 }
 
 #[cfg(not(target_arch = "x86_64"))]
-mod imp {
+mod imp2 {
     //! Two scalars, the same per-lane operations.
     pub(super) type V = [f64; 2];
     const T: u64 = u64::MAX;
@@ -406,24 +651,24 @@ mod imp {
         andnot(a, b) => bits(|x, y| !x & y, a, b);
         or(a, b) => bits(|x, y| x | y, a, b);
         xor(a, b) => bits(|x, y| x ^ y, a, b);
-    }
-    pub(super) fn new(a: f64, b: f64) -> V {
-        [a, b]
+        two_pow_shifted(t) => super::two_pow_lane(t);
     }
     pub(super) fn splat(v: f64) -> V {
         [v, v]
+    }
+    pub(super) fn from_array(v: [f64; 2]) -> V {
+        v
     }
     pub(super) fn to_array(v: V) -> [f64; 2] {
         v
     }
     pub(super) fn all(m: V) -> bool {
-        m.iter().all(|x| x.to_bits() == T)
+        movemask(m) == 3
     }
-    pub(super) fn exp_fast(x: V) -> V {
-        x.map(crate::elementary::exp_lane)
+    pub(super) fn movemask(m: V) -> i32 {
+        i32::from(m[0].to_bits() >> 63 != 0) | (i32::from(m[1].to_bits() >> 63 != 0) << 1)
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -462,27 +707,36 @@ mod tests {
     /// other lane does not leak into it.
     #[test]
     fn each_lane_is_the_scalar_operation() {
+        lane_ops_are_scalar_ops::<F2, 2>();
+        #[cfg(target_arch = "x86_64")]
+        if crate::montecarlo::Lanes::four_available() {
+            // SAFETY: AVX2 was detected just now.
+            unsafe { four_lane_ops() };
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn four_lane_ops() {
+        lane_ops_are_scalar_ops::<F4, 4>();
+        exp_pairs_per_flight::<F4, 4>();
+    }
+
+    /// Every operation of `T` gives, in each lane, what the f64 operation gives, whatever the
+    /// other lanes hold.
+    #[inline(always)]
+    fn lane_ops_are_scalar_ops<T: Pack<N>, const N: usize>() {
         let v = values();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(42);
         for (k, &a) in v.iter().enumerate() {
             let b = v[rng.random_range(0..v.len())];
             let other = v[(k * 7 + 3) % v.len()];
-            for lane in 0..2 {
-                let pack = |x: f64| {
-                    if lane == 0 {
-                        F2::new(x, other)
-                    } else {
-                        F2::new(other, x)
-                    }
-                };
-                let get = |x: F2| x.to_array()[lane];
+            for lane in 0..N {
+                let pack = |x: f64| T::pack(std::array::from_fn(|j| if j == lane { x } else { other }));
                 let (pa, pb) = (pack(a), pack(b));
-                let ok = |got: F2, want: f64, what: &str| {
-                    assert!(
-                        same(get(got), want),
-                        "{what}({a}, {b}) lane {lane}: {} vs {want}",
-                        get(got)
-                    )
+                let ok = |got: T, want: f64, what: &str| {
+                    let got = got.unpack()[lane];
+                    assert!(same(got, want), "{what}({a}, {b}) lane {lane} of {N}: {got} vs {want}")
                 };
                 ok(pa + pb, a + b, "add");
                 ok(pa - pb, a - b, "sub");
@@ -495,12 +749,39 @@ mod tests {
                 if !b.is_nan() {
                     ok(pa.min(pb), a.min(b), "min");
                 }
-                ok(F2::select(pa.gt(pb), pa, pb), if a > b { a } else { b }, "select(gt)");
-                let (m, n) = (F2::and(pa.gt(pb), pb.gt(pa)), a > b && b > a);
-                ok(F2::select(m, pa, pb), if n { a } else { b }, "and");
+                ok(T::select(pa.gt(pb), pa, pb), if a > b { a } else { b }, "select(gt)");
+                ok(T::select(pa.le(pb), pa, pb), if a <= b { a } else { b }, "select(le)");
+                let (m, n) = (T::and(pa.gt(pb), pb.gt(pa)), a > b && b > a);
+                ok(T::select(m, pa, pb), if n { a } else { b }, "and");
                 if a >= 0.0 && b >= 0.0 {
-                    ok(F2::atan2_first_quadrant(pa, pb), atan2_first_quadrant(a, b), "atan2");
+                    ok(T::atan2_first_quadrant(pa, pb), atan2_first_quadrant(a, b), "atan2");
                 }
+                if a.abs() <= EXP_FAST {
+                    ok(exp_fast(pa), exp_fast(a), "exp_fast");
+                }
+            }
+        }
+    }
+
+    /// Each flight takes exp2's fast path or its fallback on its own arguments.
+    #[inline(always)]
+    fn exp_pairs_per_flight<T: Pack<N>, const N: usize>() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(43);
+        let mut x: Vec<f64> = (0..2000).map(|_| rng.random_range(-20.0..0.0)).collect();
+        x.extend([-708.0, 708.0, -708.5, -800.0, 710.0, f64::NAN, 0.0, -0.0]);
+        for k in 0..x.len() {
+            let a: [f64; N] = std::array::from_fn(|j| x[(k * (2 * j + 1) + j) % x.len()]);
+            let b: [f64; N] = std::array::from_fn(|j| x[(k * (3 * j + 1) + 2 * j + 1) % x.len()]);
+            let (e, f) = T::exp_pair(T::pack(a), T::pack(b));
+            let (e, f) = (e.unpack(), f.unpack());
+            for j in 0..N {
+                let want = exp2(a[j], b[j]);
+                assert!(
+                    same(e[j], want.0) && same(f[j], want.1),
+                    "flight {j} of {N}: {} {}",
+                    a[j],
+                    b[j]
+                );
             }
         }
     }
@@ -508,17 +789,6 @@ mod tests {
     /// Each flight takes exp2's fast path or its fallback on its own arguments.
     #[test]
     fn exponential_pairs_fall_back_per_flight() {
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(43);
-        let mut x: Vec<f64> = (0..2000).map(|_| rng.random_range(-20.0..0.0)).collect();
-        x.extend([-708.0, 708.0, -708.5, -800.0, 710.0, f64::NAN, 0.0, -0.0]);
-        for k in 0..x.len() {
-            let (a0, b0) = (x[k], x[(k + 1) % x.len()]);
-            let (a1, b1) = (x[(k * 13 + 5) % x.len()], x[(k * 3 + 2) % x.len()]);
-            let (e, f) = F2::exp_pair(F2::new(a0, a1), F2::new(b0, b1));
-            let (want0, want1) = (exp2(a0, b0), exp2(a1, b1));
-            let (e, f) = (e.to_array(), f.to_array());
-            assert!(same(e[0], want0.0) && same(f[0], want0.1), "flight 0: {a0} {b0}");
-            assert!(same(e[1], want1.0) && same(f[1], want1.1), "flight 1: {a1} {b1}");
-        }
+        exp_pairs_per_flight::<F2, 2>();
     }
 }

@@ -2,7 +2,7 @@
 //! of glam's `DVec3`/`DQuat` that the flight loop uses, in glam's order of operations (so
 //! that `V3<f64>` gives the bits `DVec3` gives).
 
-use super::{Lane, F2};
+use super::{Lane, Pack};
 use crate::state::RigidState;
 use glam::{DQuat, DVec3};
 use std::ops::{Add, Mul, Sub};
@@ -215,67 +215,80 @@ impl From<LaneState<f64>> for RigidState {
     }
 }
 
-impl V3<F2> {
+impl<T: Lane> V3<T> {
     /// Lane j from `v[j]`.
     #[inline(always)]
-    pub(crate) fn pack(v: [DVec3; 2]) -> Self {
+    pub(crate) fn pack<const N: usize>(v: [DVec3; N]) -> Self
+    where
+        T: Pack<N>,
+    {
         Self::new(
-            F2::new(v[0].x, v[1].x),
-            F2::new(v[0].y, v[1].y),
-            F2::new(v[0].z, v[1].z),
+            T::pack(v.map(|d| d.x)),
+            T::pack(v.map(|d| d.y)),
+            T::pack(v.map(|d| d.z)),
         )
     }
-    /// The two lanes as `DVec3`s.
+    /// The lanes as `DVec3`s.
     #[inline(always)]
-    pub(crate) fn unpack(self) -> [DVec3; 2] {
-        let (x, y, z) = (self.x.to_array(), self.y.to_array(), self.z.to_array());
-        [0, 1].map(|j| DVec3::new(x[j], y[j], z[j]))
+    pub(crate) fn unpack<const N: usize>(self) -> [DVec3; N]
+    where
+        T: Pack<N>,
+    {
+        let (x, y, z) = (self.x.unpack(), self.y.unpack(), self.z.unpack());
+        std::array::from_fn(|j| DVec3::new(x[j], y[j], z[j]))
     }
 }
 
-impl Q4<F2> {
+impl<T: Lane> Q4<T> {
     #[inline(always)]
-    fn pack(q: [DQuat; 2]) -> Self {
+    fn pack<const N: usize>(q: [DQuat; N]) -> Self
+    where
+        T: Pack<N>,
+    {
         Self {
-            x: F2::new(q[0].x, q[1].x),
-            y: F2::new(q[0].y, q[1].y),
-            z: F2::new(q[0].z, q[1].z),
-            w: F2::new(q[0].w, q[1].w),
+            x: T::pack(q.map(|q| q.x)),
+            y: T::pack(q.map(|q| q.y)),
+            z: T::pack(q.map(|q| q.z)),
+            w: T::pack(q.map(|q| q.w)),
         }
     }
     #[inline(always)]
-    fn unpack(self) -> [DQuat; 2] {
-        let (x, y, z, w) = (
-            self.x.to_array(),
-            self.y.to_array(),
-            self.z.to_array(),
-            self.w.to_array(),
-        );
-        [0, 1].map(|j| DQuat::from_xyzw(x[j], y[j], z[j], w[j]))
+    fn unpack<const N: usize>(self) -> [DQuat; N]
+    where
+        T: Pack<N>,
+    {
+        let (x, y, z, w) = (self.x.unpack(), self.y.unpack(), self.z.unpack(), self.w.unpack());
+        std::array::from_fn(|j| DQuat::from_xyzw(x[j], y[j], z[j], w[j]))
     }
 }
 
-impl LaneState<F2> {
+impl<T: Lane> LaneState<T> {
     /// Flight j in lane j.
     #[inline(always)]
-    pub(crate) fn pack(s: [&RigidState; 2]) -> Self {
+    pub(crate) fn pack<const N: usize>(s: [&RigidState; N]) -> Self
+    where
+        T: Pack<N>,
+    {
         Self {
-            position: V3::pack([s[0].position, s[1].position]),
-            velocity: V3::pack([s[0].velocity, s[1].velocity]),
-            orientation: Q4::pack([s[0].orientation, s[1].orientation]),
-            angular_velocity: V3::pack([s[0].angular_velocity, s[1].angular_velocity]),
+            position: V3::pack(s.map(|s| s.position)),
+            velocity: V3::pack(s.map(|s| s.velocity)),
+            orientation: Q4::pack(s.map(|s| s.orientation)),
+            angular_velocity: V3::pack(s.map(|s| s.angular_velocity)),
         }
     }
-    /// The two flights' states.
+    /// The flights' states.
     #[inline(always)]
-    pub(crate) fn unpack(self) -> [RigidState; 2] {
+    pub(crate) fn unpack<const N: usize>(self) -> [RigidState; N]
+    where
+        T: Pack<N>,
+    {
         let (p, v, q, w) = (
             self.position.unpack(),
             self.velocity.unpack(),
             self.orientation.unpack(),
             self.angular_velocity.unpack(),
         );
-        [0, 1].map(|j| RigidState {
+        std::array::from_fn(|j| RigidState {
             position: p[j],
             velocity: v[j],
             orientation: q[j],

@@ -25,6 +25,9 @@ use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::error::{Error, Result};
 use crate::gust::GustSpec;
 use crate::impact::{Contact, Surface};
+#[cfg(target_arch = "x86_64")]
+use crate::lanes::F4;
+use crate::lanes::{Pack, F2};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
 use crate::simulation::Simulation;
@@ -58,7 +61,57 @@ pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
     wind_speed: W,
     chunk_size: u64,
     threads: Option<usize>,
+    lanes: Lanes,
+    /// `lanes` resolved for this CPU at build time: 1, 2 or 4.
+    lane_count: usize,
     progress: Option<ProgressFn>,
+}
+
+/// How many flights share one evaluation of the right-hand side, side by side in the lanes
+/// of a SIMD register. Results never depend on it (every lane performs exactly the
+/// operations of the flight flown alone); only the speed does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Lanes {
+    /// Four where the CPU has AVX2 (detected at run time), two otherwise. The default.
+    #[default]
+    Auto,
+    /// One flight at a time (each flight flown by itself, as [`Simulation`] flies it).
+    One,
+    /// Two flights per SSE2 register (every x86-64 CPU; elsewhere two scalars per lane op).
+    Two,
+    /// Four flights per AVX register; [`MonteCarloBuilder::build`] fails on a CPU without
+    /// AVX2.
+    Four,
+}
+
+impl Lanes {
+    /// Whether this CPU can run four lanes (x86-64 with AVX2).
+    pub fn four_available() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            std::is_x86_feature_detected!("avx2")
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            false
+        }
+    }
+
+    /// The lane count for this CPU: 1, 2 or 4.
+    fn resolve(self) -> Result<usize> {
+        match self {
+            Lanes::One => Ok(1),
+            Lanes::Two => Ok(2),
+            Lanes::Auto => Ok(if Self::four_available() { 4 } else { 2 }),
+            Lanes::Four if Self::four_available() => Ok(4),
+            Lanes::Four => Err(Error::InvalidParameter {
+                name: "lanes",
+                value: 4.0,
+                reason: "four lanes need a CPU with AVX2, which this one does not have (use Lanes::Auto)",
+            }),
+        }
+    }
 }
 
 impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
@@ -69,6 +122,7 @@ impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
             .field("seed", &self.seed)
             .field("chunk_size", &self.chunk_size)
             .field("threads", &self.threads)
+            .field("lanes", &self.lanes)
             .finish_non_exhaustive()
     }
 }
@@ -85,6 +139,8 @@ impl<C, W> MonteCarlo<C, W> {
             wind_speed,
             chunk_size: self.chunk_size,
             threads: self.threads,
+            lanes: self.lanes,
+            lane_count: self.lane_count,
             progress: self.progress,
         }
     }
@@ -108,6 +164,8 @@ impl MonteCarlo {
                 coefficients: AnalyticPlate::default(),
                 chunk_size: DEFAULT_CHUNK_SIZE,
                 threads: None,
+                lanes: Lanes::Auto,
+                lane_count: 2,
                 progress: None,
             },
         }
@@ -157,6 +215,12 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
         self.inner.threads = Some(n);
         self
     }
+    /// How many flights share one evaluation of the right-hand side (default
+    /// [`Lanes::Auto`]). Results do not depend on it.
+    pub fn lanes(mut self, lanes: Lanes) -> Self {
+        self.inner.lanes = lanes;
+        self
+    }
     /// Progress callback, called from the calling thread after each batch of flights.
     pub fn progress(mut self, f: impl Fn(u64, u64) + Send + Sync + 'static) -> Self {
         self.inner.progress = Some(Arc::new(f));
@@ -184,7 +248,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
 
     /// Validates everything and returns the engine.
     pub fn build(self) -> Result<MonteCarlo<C, W>> {
-        let m = self.inner;
+        let mut m = self.inner;
+        m.lane_count = m.lanes.resolve()?;
         if m.flights == 0 {
             return Err(Error::InvalidParameter {
                 name: "flights",
@@ -331,14 +396,16 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         Ok(v_h)
     }
 
-    /// Flies the flights of `range` two at a time on `sims`, their derivatives evaluated
-    /// side by side ([`Simulation::advance_pair`]); a lane whose flight ends takes the next
-    /// index, and the last flight of the range flies alone. Each flight's result is the one
-    /// it has flown alone (bit for bit), so pairing never changes results. `make(sim, index,
-    /// result)` turns each ended flight into a `T`; `out` gets them in index order.
-    fn fly_range<T>(
+    /// Flies the flights of `range` `N` at a time on `sims`, their derivatives evaluated
+    /// side by side in the lanes of `L` ([`Simulation::advance_lanes`]); a lane whose flight
+    /// ends takes the next index, and the last flights of the range, once there are fewer
+    /// than `N`, fly alone. Each flight's result is the one it has flown alone (bit for bit),
+    /// so the lane width never changes results. `make(sim, index, result)` turns each ended
+    /// flight into a `T`; `out` gets them in index order.
+    #[inline(always)]
+    fn fly_range<L: Pack<N>, const N: usize, T>(
         &self,
-        sims: &mut [Simulation<GustSpec, &C>; 2],
+        sims: &mut [Simulation<GustSpec, &C>; N],
         range: Range<u64>,
         out: &mut Vec<T>,
         make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
@@ -347,7 +414,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         let mut slots: Vec<Option<T>> = (start..range.end).map(|_| None).collect();
         let mut next = start;
         // (index, V_H) of the flight in each lane
-        let mut lanes: [Option<(u64, f64)>; 2] = [None, None];
+        let mut lanes: [Option<(u64, f64)>; N] = [None; N];
         loop {
             for (lane, sim) in lanes.iter_mut().zip(sims.iter_mut()) {
                 while lane.is_none() && next < range.end {
@@ -359,14 +426,13 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                     }
                 }
             }
-            let results = match lanes {
-                [Some(_), Some(_)] => {
-                    let [a, b] = &mut *sims;
-                    Simulation::advance_pair(a, b).map(Some)
-                }
-                [Some(_), None] => [Some(sims[0].run_to_contact().map(|_| true)), None],
-                [None, Some(_)] => [None, Some(sims[1].run_to_contact().map(|_| true))],
-                [None, None] => break,
+            let results: [Option<Result<bool>>; N] = if N > 1 && lanes.iter().all(Option::is_some) {
+                Simulation::advance_lanes::<L, N>(sims.each_mut()).map(Some)
+            } else if let Some(j) = lanes.iter().position(Option::is_some) {
+                // one lane, or fewer flights left than lanes: one at a time
+                std::array::from_fn(|k| (k == j).then(|| sims[j].run_to_contact().map(|_| true)))
+            } else {
+                break;
             };
             for (j, result) in results.into_iter().enumerate() {
                 let flown = match result {
@@ -413,7 +479,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
 
     /// Flies every flight of `range`, turning each into a `T` with `make`, into `out` (in
     /// index order), in parallel where enabled: tasks of [`TASK`] consecutive flights, each
-    /// flown in pairs on one thread's pair of simulations.
+    /// flown on one thread, [`Lanes`]-many at a time.
     fn fill<T: Send>(
         &self,
         range: Range<u64>,
@@ -422,6 +488,45 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     ) -> Result<()> {
         let proto = self.simulation()?;
         out.clear();
+        match self.lane_count {
+            1 => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 1], r, o: &mut Vec<T>| {
+                self.fly_range::<f64, 1, T>(sims, r, o, &make)
+            }),
+            #[cfg(target_arch = "x86_64")]
+            4 => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 4], r, o: &mut Vec<T>| {
+                // SAFETY: `lane_count` is 4 only when `is_x86_feature_detected!("avx2")`
+                // said so at build time (`Lanes::resolve`).
+                unsafe { self.fly_range_avx2(sims, r, o, &make) }
+            }),
+            _ => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 2], r, o: &mut Vec<T>| {
+                self.fly_range::<F2, 2, T>(sims, r, o, &make)
+            }),
+        }
+        Ok(())
+    }
+
+    /// [`fly_range`](Self::fly_range) with four AVX2 lanes, compiled with AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn fly_range_avx2<T>(
+        &self,
+        sims: &mut [Simulation<GustSpec, &C>; 4],
+        range: Range<u64>,
+        out: &mut Vec<T>,
+        make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+    ) {
+        self.fly_range::<F4, 4, T>(sims, range, out, make)
+    }
+
+    /// Runs `fly` over `range` in tasks (parallel where enabled), each on one thread's `N`
+    /// clones of `proto`.
+    fn fill_lanes<const N: usize, T: Send>(
+        &self,
+        proto: &Simulation<GustSpec, &C>,
+        range: Range<u64>,
+        out: &mut Vec<T>,
+        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) + Sync),
+    ) {
         #[cfg(feature = "parallel")]
         if self.threads != Some(1) {
             use rayon::prelude::*;
@@ -429,23 +534,22 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             let parts: Vec<Vec<T>> = (0..(end - start).div_ceil(TASK))
                 .into_par_iter()
                 .map_init(
-                    || [proto.clone(), proto.clone()],
+                    || std::array::from_fn(|_| proto.clone()),
                     |sims, k| {
                         let a = start + k * TASK;
                         let b = (a + TASK).min(end);
                         let mut part = Vec::with_capacity((b - a) as usize);
-                        self.fly_range(sims, a..b, &mut part, &make);
+                        fly(sims, a..b, &mut part);
                         part
                     },
                 )
                 .collect();
             out.extend(parts.into_iter().flatten());
-            return Ok(());
+            return;
         }
         // one thread (or no `parallel` feature): on the calling thread, no pool
-        let mut sims = [proto.clone(), proto];
-        self.fly_range(&mut sims, range, out, &make);
-        Ok(())
+        let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
+        fly(&mut sims, range, out);
     }
 
     fn in_pool<T: Send>(&self, f: impl FnOnce() -> T + Send) -> Result<T> {
