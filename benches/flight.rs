@@ -1,5 +1,6 @@
 //! Criterion benchmarks: single flights, one derivative evaluation, coefficient lookups, and
-//! Monte Carlo throughput (flights per second) on 1 thread and on all threads.
+//! Monte Carlo throughput (flights per second) on 1 thread and on all threads, and on one
+//! thread with one, two and (with AVX2) four flights per register.
 //!
 //! Run with `cargo bench --bench flight`; see BENCHMARKS.md for figures.
 
@@ -8,7 +9,7 @@ use glam::DVec3;
 use std::hint::black_box;
 use std::time::Duration;
 use windborne::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
-use windborne::montecarlo::MonteCarlo;
+use windborne::montecarlo::{Lanes, MonteCarlo};
 use windborne::prelude::*;
 use windborne::scenario::{kordi_scenario, start_state};
 
@@ -95,6 +96,23 @@ fn monte_carlo(c: &mut Criterion) {
             .build()
             .unwrap();
         g.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
+            b.iter(|| black_box(mc.run_summary().unwrap()))
+        });
+    }
+    // what the lanes buy, on one thread (Auto is four lanes with AVX2, two without)
+    let mut widths = vec![(1, Lanes::One), (2, Lanes::Two)];
+    if Lanes::four_available() {
+        widths.push((4, Lanes::Four));
+    }
+    for (n, lanes) in widths {
+        let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
+            .flights(flights)
+            .seed(1)
+            .threads(1)
+            .lanes(lanes)
+            .build()
+            .unwrap();
+        g.bench_with_input(BenchmarkId::new("lanes_1_thread", n), &n, |b, _| {
             b.iter(|| black_box(mc.run_summary().unwrap()))
         });
     }

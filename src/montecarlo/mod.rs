@@ -8,11 +8,13 @@
 //! folded in index order and the chunks combined in index order, so summaries are bit-identical
 //! for any thread count too.
 //!
-//! ## Pairs
-//! Each thread flies two flights at a time, their right-hand sides evaluated side by side in
-//! the two lanes of an SSE2 register; a lane whose flight ends takes the next index. Every lane
-//! performs exactly the operations of the flight flown alone, so which flights share a register
-//! (it depends on the thread count and the flight lengths) never changes a result; a
+//! ## Lanes
+//! Each thread flies several flights at a time, their right-hand sides evaluated side by side
+//! in the lanes of one SIMD register: four per AVX register where the CPU has AVX2 (detected
+//! at run time), two per SSE2 register otherwise ([`Lanes`]); a lane whose flight ends takes
+//! the next index. Every lane performs exactly the operations of the flight flown alone, so
+//! the lane width and which flights share a register (it depends on the thread count and the
+//! flight lengths) never change a result (tested for every width against `Simulation`); a
 //! [`CoefficientModel`] that overrides [`CoefficientModel::coefficients_pair`] must keep that.
 
 mod outcome;
