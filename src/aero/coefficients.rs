@@ -38,6 +38,14 @@ pub trait CoefficientModel: Send + Sync {
     fn coefficients_pair(&self, epsilon: [f64; 2], gamma: [f64; 2], aspect_ratio: [f64; 2]) -> [AeroCoefficients; 2] {
         [0, 1].map(|j| self.coefficients(epsilon[j], gamma[j], aspect_ratio[j]))
     }
+
+    /// This model as an [`AnalyticPlate`], if it is one: the Monte Carlo engine then evaluates
+    /// it in its vector lanes directly. A model that returns `Some(p)` must give exactly
+    /// `p`'s coefficients. Default `None`.
+    #[inline]
+    fn as_analytic(&self) -> Option<AnalyticPlate> {
+        None
+    }
 }
 
 /// Forwards the trait through references and smart pointers.
@@ -51,6 +59,10 @@ macro_rules! forward_coefficient_model {
             #[inline(always)]
             fn uses_tilt(&self) -> bool {
                 (**self).uses_tilt()
+            }
+            #[inline(always)]
+            fn as_analytic(&self) -> Option<AnalyticPlate> {
+                (**self).as_analytic()
             }
             #[inline(always)]
             fn coefficients_pair(
@@ -100,7 +112,7 @@ impl Default for AnalyticPlate {
 impl AnalyticPlate {
     /// (C_N, h) at (ε, AR), lane by lane.
     #[inline(always)]
-    fn evaluate<T: Lane>(&self, epsilon: T, aspect_ratio: T) -> (T, T) {
+    pub(crate) fn evaluate<T: Lane>(&self, epsilon: T, aspect_ratio: T) -> (T, T) {
         // (1/C_N90 is loop-invariant in a flight; C_Lα is shared with ΔC_N)
         let k = lift_slope_lanes(aspect_ratio) * T::splat(1.0 / self.c_n90);
         // tanh(kε)/tanh(kπ/2) through two exponentials: with a = e^{−2kε}, b = e^{−kπ},
@@ -140,6 +152,10 @@ impl CoefficientModel for AnalyticPlate {
             centre_of_pressure: h[j],
         })
     }
+    #[inline(always)]
+    fn as_analytic(&self) -> Option<AnalyticPlate> {
+        Some(*self)
+    }
     /// The analytic plate depends on γ only through AR.
     #[inline]
     fn uses_tilt(&self) -> bool {
@@ -152,6 +168,18 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
     use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn only_the_analytic_plate_says_it_is_one() {
+        let p = AnalyticPlate { c_n90: 1.05 };
+        assert_eq!(p.as_analytic(), Some(p));
+        assert_eq!((&p).as_analytic(), Some(p));
+        assert_eq!(std::sync::Arc::new(p).as_analytic(), Some(p));
+        let plate = crate::plate::Plate::roof_sheathing();
+        let axis = crate::aero::CoefficientTable::uniform_axis(5.0);
+        let table = crate::aero::CoefficientTable::sample(&p, &plate, &axis, &axis).unwrap();
+        assert_eq!(table.as_analytic(), None);
+    }
 
     #[test]
     fn face_on_is_c_n90_for_every_aspect_ratio() {

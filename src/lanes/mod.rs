@@ -315,6 +315,9 @@ fn coefficients_by_pairs<T: Pack<N>, const N: usize, C: crate::aero::Coefficient
     gamma: T,
     aspect_ratio: T,
 ) -> (T, T) {
+    if let Some(plate) = model.as_analytic() {
+        return plate.evaluate(epsilon, aspect_ratio);
+    }
     let (e, g, a) = (epsilon.unpack(), gamma.unpack(), aspect_ratio.unpack());
     let (mut n, mut h) = ([0.0; N], [0.0; N]);
     for k in (0..N).step_by(2) {
