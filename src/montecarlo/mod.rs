@@ -15,7 +15,8 @@
 //! the next index. Every lane performs exactly the operations of the flight flown alone, so
 //! the lane width and which flights share a register (it depends on the thread count and the
 //! flight lengths) never change a result (tested for every width against `Simulation`); a
-//! [`CoefficientModel`] that overrides [`CoefficientModel::coefficients_pair`] must keep that.
+//! [`CoefficientModel`] that overrides [`CoefficientModel::coefficients_pair`] or
+//! [`CoefficientModel::as_analytic`] must keep that.
 
 mod outcome;
 mod summary;
