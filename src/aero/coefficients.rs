@@ -173,7 +173,8 @@ mod tests {
     fn only_the_analytic_plate_says_it_is_one() {
         let p = AnalyticPlate { c_n90: 1.05 };
         assert_eq!(p.as_analytic(), Some(p));
-        assert_eq!((&p).as_analytic(), Some(p));
+        let by_ref: &AnalyticPlate = &p;
+        assert_eq!(<&AnalyticPlate as CoefficientModel>::as_analytic(&by_ref), Some(p));
         assert_eq!(std::sync::Arc::new(p).as_analytic(), Some(p));
         let plate = crate::plate::Plate::roof_sheathing();
         let axis = crate::aero::CoefficientTable::uniform_axis(5.0);
