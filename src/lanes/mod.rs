@@ -1,14 +1,16 @@
-//! Lane arithmetic: the flight loop's right-hand side written once, for one flight (`f64`)
-//! or two flights side by side ([`F2`], the two lanes of an SSE2 register).
+//! Lane arithmetic: the flight loop's right-hand side written once, for one flight (`f64`),
+//! two flights side by side ([`F2`], the two lanes of an SSE2 register) or four (`F4`, an AVX
+//! register, x86-64 with AVX2 only, detected at run time by the Monte Carlo engine).
 //!
 //! Every [`Lane`] operation is, lane by lane, the IEEE-754 operation the scalar code performs
 //! (no fused multiply-add, no reassociation), and every branch of the scalar code becomes a
-//! lane select that picks exactly the value the branch would have computed. A flight flown
-//! in a lane of [`F2`] therefore gives the same bits as the same flight flown alone; the
-//! Monte Carlo engine relies on it (tested bit for bit).
+//! lane select that picks exactly the value the branch would have computed ([`lane_pick!`]).
+//! A flight flown in a lane therefore gives the same bits as the same flight flown alone; the
+//! Monte Carlo engine relies on it (tested bit for bit for every width).
 //!
-//! The point of two lanes is the divider: a derivative needs nine divisions and square
-//! roots, and on x86-64 a two-lane `divpd`/`sqrtpd` costs what a scalar one costs.
+//! The point of lanes is the divider and the FP ports: a derivative needs nine divisions and
+//! square roots and about 400 multiplications and additions, and one packed instruction
+//! serves every lane.
 
 use crate::elementary::{
     atan2_first_quadrant, div2, exp2, ATAN_Q, EXP_FAST, EXP_S, EXP_SHIFT, LN2_HI, LN2_LO, TAN_PI_8,
