@@ -167,15 +167,19 @@ fn progress_reaches_the_total() {
     use std::sync::{Arc, Mutex};
     let seen = Arc::new(Mutex::new(Vec::new()));
     let s2 = seen.clone();
-    let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
-        .flights(20_000)
+    // flights of two steps each (a 0.1 s time limit), so that many batches are cheap
+    let mut sc = kordi_scenario(0.0).unwrap();
+    sc.time_limit = 0.1;
+    let mc = MonteCarlo::builder(sc)
+        .flights(100_000)
         .progress(move |d, t| s2.lock().unwrap().push((d, t)))
         .build()
         .unwrap();
-    mc.run_summary().unwrap();
+    let tally = mc.run_summary().unwrap().totals().tally;
+    assert_eq!(tally.time_limit, 100_000);
     let seen = seen.lock().unwrap();
-    assert!(seen.len() >= 3);
-    assert_eq!(*seen.last().unwrap(), (20_000, 20_000));
+    assert!(seen.len() >= 3, "{seen:?}");
+    assert_eq!(*seen.last().unwrap(), (100_000, 100_000));
     assert!(seen.windows(2).all(|w| w[0].0 < w[1].0));
 }
 

@@ -43,7 +43,7 @@ use std::sync::Arc;
 pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
 
 /// Flights computed between two progress calls (and buffered for the ordered fold).
-const BATCH: u64 = 8192;
+const BATCH: u64 = 32768;
 
 /// Flights per parallel task (flown in pairs on one thread; the last of a task flies alone).
 #[cfg(feature = "parallel")]
