@@ -43,9 +43,10 @@ use std::sync::Arc;
 pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
 
 /// Flights computed between two progress calls (and buffered for the ordered fold).
-const BATCH: u64 = 32768;
+const BATCH: u64 = 8192;
 
-/// Flights per parallel task (flown in pairs on one thread; the last of a task flies alone).
+/// Flights per parallel task (flown in lanes on one thread; the last flights of a task fly
+/// alone), and one task per rayon job.
 #[cfg(feature = "parallel")]
 const TASK: u64 = 128;
 
@@ -534,12 +535,15 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         if self.threads != Some(1) {
             use rayon::prelude::*;
             let (start, end) = (range.start, range.end);
-            let parts: Vec<Vec<T>> = (0..(end - start).div_ceil(TASK))
+            // one task per rayon job: rayon's adaptive splitting would otherwise hand a thread
+            // runs of dozens of tasks, and the batch would wait for the last long run
+            let parts: Vec<Vec<T>> = (0..(end - start).div_ceil(TASK) as usize)
                 .into_par_iter()
+                .with_max_len(1)
                 .map_init(
                     || std::array::from_fn(|_| proto.clone()),
                     |sims, k| {
-                        let a = start + k * TASK;
+                        let a = start + k as u64 * TASK;
                         let b = (a + TASK).min(end);
                         let mut part = Vec::with_capacity((b - a) as usize);
                         fly(sims, a..b, &mut part);
