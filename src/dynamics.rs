@@ -99,14 +99,7 @@ impl<C: CoefficientModel> FlightModel<C> {
     /// Aerodynamic loads (body axes) at `state` in the global wind `wind` (m/s).
     #[inline]
     pub fn loads(&self, state: &RigidState, wind: DVec3) -> BodyLoads {
-        let s = LaneState::from(state);
-        let l = self.loads_and_frame(&s, wind.into()).0;
-        BodyLoads {
-            normal_force: l.normal_force,
-            moment: l.moment.into(),
-            c_n: l.c_n,
-            delta_c_n: l.delta_c_n,
-        }
+        self.loads_and_frame(&LaneState::from(state), wind.into()).0.into()
     }
 
     /// The loads at `state`, with 1/|q|² and |q|² X_p (global) from the same rotation.

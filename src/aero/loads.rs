@@ -88,13 +88,9 @@ pub fn body_loads<C: CoefficientModel + ?Sized>(
     u_body: DVec3,
     omega: DVec3,
 ) -> BodyLoads {
-    let l = body_loads_scaled(plate, env, options, coefficients, u_body.into(), 1.0, omega.into()).0;
-    BodyLoads {
-        normal_force: l.normal_force,
-        moment: l.moment.into(),
-        c_n: l.c_n,
-        delta_c_n: l.delta_c_n,
-    }
+    body_loads_scaled(plate, env, options, coefficients, u_body.into(), 1.0, omega.into())
+        .0
+        .into()
 }
 
 /// [`BodyLoads`] of lanes.
@@ -104,6 +100,18 @@ pub(crate) struct LaneLoads<T> {
     pub(crate) moment: V3<T>,
     pub(crate) c_n: T,
     pub(crate) delta_c_n: T,
+}
+
+impl From<LaneLoads<f64>> for BodyLoads {
+    #[inline(always)]
+    fn from(l: LaneLoads<f64>) -> Self {
+        BodyLoads {
+            normal_force: l.normal_force,
+            moment: l.moment.into(),
+            c_n: l.c_n,
+            delta_c_n: l.delta_c_n,
+        }
+    }
 }
 
 /// [`body_loads`] for U_p = `u_scaled` / `norm2` (`norm2` > 0); also returns 1/`norm2`. The

@@ -609,7 +609,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     }
 
     /// Flies every flight of `range` in batches (in parallel where enabled), turning each
-    /// into a `T` with `produce`, folds them into `summary` in index order, hands each batch
+    /// into a `T` with `make`, folds them into `summary` in index order, hands each batch
     /// to `consume`, and reports progress.
     fn drive<T: Send + Summarised>(
         &self,
