@@ -49,7 +49,7 @@ fn first_outcomes_digest_is_pinned() {
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
-        [0x4104_b844_e6f2_755d, 0xc1af_2a42_03c5_5e45],
+        [0xa3c9_3f96_c9c7_1dd2, 0x80dd_2505_2ee3_7510],
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }

@@ -119,7 +119,7 @@ impl AnalyticPlate {
         // tanh(kε) = (1 − a)/(1 + a) and tanh(kπ/2) = (1 − b)/(1 + b). The absolute error of
         // C_N stays below 4e-16 (tested against `tanh`); it is about twice as fast. The
         // factor C_N90/tanh(kπ/2) needs AR only, so it is ready before ε is.
-        // a = e^{−2kε}, b = e^{−kπ} in one two-lane exponential
+        // a = e^{−2kε}, b = e^{−kπ} (`Lane::exp_pair`: per lane, the crate's own exponential)
         let (a, b) = T::exp_pair(T::splat(-2.0) * k * epsilon, -k * T::splat(PI));
         let one = T::splat(1.0);
         (

@@ -117,8 +117,8 @@ impl From<LaneLoads<f64>> for BodyLoads {
 /// [`body_loads`] for U_p = `u_scaled` / `norm2` (`norm2` > 0); also returns 1/`norm2`. The
 /// angles ε, γ and AR do not depend on the length of U_p, so they are taken from `u_scaled`
 /// directly; the flight loop passes the body-axis vector before its division by |q|²
-/// (`norm2`), which shortens the dependency chain of an evaluation, and the division 1/|q|²
-/// shares a two-lane division with AR. With `norm2` = 1 this is `body_loads` exactly.
+/// (`norm2`), which shortens the dependency chain of an evaluation. With `norm2` = 1 this is
+/// `body_loads` exactly.
 ///
 /// Written over [`Lane`]: one flight (`f64`) or two side by side, with every branch a lane
 /// select that picks what the branch computes.
@@ -152,7 +152,9 @@ pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     } else {
         T::splat(f64::NAN)
     };
-    let (aspect_ratio, scale) = T::div_pair(n_dir * n_dir, area * s2_ar, T::splat(1.0), norm2);
+    let aspect_ratio = n_dir * n_dir / (area * s2_ar);
+    // 1/|q|² needs q only, so it is ready long before AR: q̇ (through q̂) does not wait for U_p
+    let scale = T::splat(1.0) / norm2;
     let (c_n, h) = T::coefficients(coefficients, epsilon, gamma, aspect_ratio);
     // Magnitudes from U_p itself.
     let u_body = u_scaled * scale;
@@ -165,8 +167,9 @@ pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
     // U̇_p = −ω × U_p; P = s² sgn(u_X) u̇_X − |u_X| (u_Y u̇_Y + u_Z u̇_Z) = ε̇ s V².
     let du = u_body.cross(omega);
     let p = s2 * ux.sgn() * du.x - ux.abs() * (uy * du.y + uz * du.z);
-    // |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) and c/s = A/N, in one two-lane division
-    let (arg, chord_over_s) = T::div_pair(p.abs() * area * (s_dir * scale), T::splat(2.0) * n * v2 * v2, area, n);
+    // |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) and c/s = A/N
+    let arg = p.abs() * area * (s_dir * scale) / (T::splat(2.0) * n * v2 * v2);
+    let chord_over_s = area / n;
     let delta = if options.rotational_normal_force {
         lane_pick!(
             T,

@@ -13,7 +13,8 @@
 //! serves every lane.
 
 use crate::elementary::{
-    atan2_first_quadrant, div2, exp2, ATAN_Q, EXP_FAST, EXP_S, EXP_SHIFT, LN2_HI, LN2_LO, TAN_PI_8,
+    atan2_first_quadrant, exp2, ATAN_Q, EXP_FAST, EXP_N_OVER_LN2, EXP_SHIFT, EXP_TABLE, EXP_TABLE_BITS, EXP_TAYLOR,
+    LN2_N_HI, LN2_N_LO, TAN_PI_8,
 };
 use std::f64::consts::FRAC_PI_4;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -41,9 +42,10 @@ pub(crate) trait Lane:
     fn le(self, other: Self) -> Self::Mask;
     /// True when every lane of `mask` is.
     fn all(mask: Self::Mask) -> bool;
-    /// 2ⁿ from t = x/ln2 + 1.5·2⁵² rounded (n in the low bits of t): the bits
-    /// (n + 1023) << 52, by 64-bit integer arithmetic on the bits of t.
-    fn two_pow_shifted(t: Self) -> Self;
+    /// (2^k h_j, t_j) from t = 128 x/ln2 + 1.5·2⁵² rounded, whose low mantissa bits hold
+    /// m = 128 k + j: row j of [`EXP_TABLE`], with k added to the exponent of h_j by 64-bit
+    /// integer arithmetic on the bits ([`exp_scale_lane`]).
+    fn exp_scale(t: Self) -> (Self, Self);
     /// Both masks.
     fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// `if mask { a } else { b }`, lane by lane.
@@ -55,8 +57,6 @@ pub(crate) trait Lane:
     fn sgn(self) -> Self;
     /// [`atan2_first_quadrant`] lane by lane.
     fn atan2_first_quadrant(a: Self, b: Self) -> Self;
-    /// (a₀/b₀, a₁/b₁) ([`div2`] for `f64`).
-    fn div_pair(a0: Self, b0: Self, a1: Self, b1: Self) -> (Self, Self);
     /// (e^x₀, e^x₁) as [`exp2`] computes them for each flight.
     fn exp_pair(x0: Self, x1: Self) -> (Self, Self);
     /// C_N and h of `model` at (ε, γ, AR), lane by lane.
@@ -99,9 +99,8 @@ impl Lane for f64 {
         mask
     }
     #[inline(always)]
-    fn two_pow_shifted(t: Self) -> Self {
-        let n = (t.to_bits() as i64).wrapping_sub(EXP_SHIFT.to_bits() as i64);
-        f64::from_bits(((n + 1023) as u64) << 52)
+    fn exp_scale(t: Self) -> (Self, Self) {
+        exp_scale_lane(t)
     }
     #[inline(always)]
     fn and(a: bool, b: bool) -> bool {
@@ -130,10 +129,6 @@ impl Lane for f64 {
     #[inline(always)]
     fn atan2_first_quadrant(a: Self, b: Self) -> Self {
         atan2_first_quadrant(a, b)
-    }
-    #[inline(always)]
-    fn div_pair(a0: Self, b0: Self, a1: Self, b1: Self) -> (Self, Self) {
-        div2(a0, b0, a1, b1)
     }
     #[inline(always)]
     fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
@@ -229,8 +224,9 @@ impl<T: Lane> Pick<T> for V3<T> {
     }
 }
 
-/// atan(u) + `base` for |u| ≤ tan(π/8): u + u z Q(z), z = u², Q by Estrin's scheme (the
-/// tail of [`atan2_first_quadrant`], shared by both lane types).
+/// atan(u) + `base` for |u| ≤ tan(π/8): (`base` + u) + u z Q(z), z = u², Q by Estrin's
+/// scheme (the tail of [`atan2_first_quadrant`], shared by all lane types). `base` + u is
+/// ready while Q is still being evaluated, which takes an addition off the chain.
 #[inline(always)]
 pub(crate) fn atan_reduced<T: Lane>(u: T, base: T) -> T {
     let c = |i: usize| T::splat(ATAN_Q[i]);
@@ -247,7 +243,7 @@ pub(crate) fn atan_reduced<T: Lane>(u: T, base: T) -> T {
     let q1 = p2 + p3 * z2;
     let q2 = p4 + c(10) * z2;
     let poly = (q0 + q1 * z4) + q2 * z8;
-    base + (u + (u * z) * poly)
+    (base + u) + (u * z) * poly
 }
 
 /// [`atan2_first_quadrant`] with the sectors as selects: each lane divides the numerator and
@@ -274,25 +270,33 @@ fn sgn_by_select<T: Lane>(x: T) -> T {
     T::select(x.gt(zero), T::splat(1.0), T::select(zero.gt(x), T::splat(-1.0), zero))
 }
 
-/// e^x for |x| ≤ 708, lane by lane: x = n ln2 + r with n = round(x/ln2) (Cody–Waite, ln2 in
-/// two parts), e^r = 1 + r + r² S(r) by Estrin's scheme, times 2ⁿ assembled from its bits.
-/// The fast path of [`exp2`] (which runs it on [`F2`]); maximum error about 1 ulp.
+/// e^x for |x| ≤ 708, lane by lane, the fast path of [`exp2`] (see there): m = round(128 x/ln2),
+/// r = x − m ln2/128, e^x = s + s q with (s, t_j) from [`Lane::exp_scale`] and
+/// q = t_j + (r + r²/2 + r³/3! + r⁴/4! + r⁵/5!). Within 1 ulp.
 #[inline(always)]
 pub(crate) fn exp_fast<T: Lane>(x: T) -> T {
     let c = T::splat;
-    let t = x * c(std::f64::consts::LOG2_E) + c(EXP_SHIFT);
-    let n = t - c(EXP_SHIFT);
-    let r = (x - n * c(LN2_HI)) - n * c(LN2_LO);
+    let t = x * c(EXP_N_OVER_LN2) + c(EXP_SHIFT);
+    let m = t - c(EXP_SHIFT);
+    // x − m·LN2_N_HI is exact (Sterbenz; m·LN2_N_HI is exact for |m| < 2^17)
+    let r = (x - m * c(LN2_N_HI)) - m * c(LN2_N_LO);
+    let (s, tail) = T::exp_scale(t);
     let r2 = r * r;
     let r4 = r2 * r2;
-    let r8 = r4 * r4;
-    let pair = |a: f64, b: f64| c(a) + c(b) * r;
-    let k = &EXP_S;
-    let q0 = pair(k[0], k[1]) + pair(k[2], k[3]) * r2;
-    let q1 = pair(k[4], k[5]) + pair(k[6], k[7]) * r2;
-    let s = (q0 + q1 * r4) + pair(k[8], k[9]) * r8;
-    let p = c(1.0) + (r + r2 * s);
-    p * T::two_pow_shifted(t)
+    let [c3, c4, c5] = EXP_TAYLOR;
+    // grouped for a short chain: r², r⁴ and the two pairs side by side
+    let q = (tail + r) + (r2 * (c(0.5) + r * c(c3)) + r4 * (c(c4) + r * c(c5)));
+    s + s * q
+}
+
+/// [`Lane::exp_scale`] for one lane: j = the low 7 bits of t, and (bits(t) − j) << 45 =
+/// k << 52 (mod 2⁶⁴; the bits of 1.5·2⁵² shift out), added to the bits of h_j.
+#[inline(always)]
+pub(crate) fn exp_scale_lane(t: f64) -> (f64, f64) {
+    let bits = t.to_bits();
+    let [h, tail] = EXP_TABLE[(bits & ((1 << EXP_TABLE_BITS) - 1)) as usize];
+    let k = (bits & !((1 << EXP_TABLE_BITS) - 1)) << (52 - EXP_TABLE_BITS);
+    (f64::from_bits(h.to_bits().wrapping_add(k)), tail)
 }
 
 /// (e^x₀, e^x₁) for `N` flights, flight j taking [`exp2`]'s fast path iff both of its
@@ -389,8 +393,9 @@ macro_rules! vector_lane {
                 $imp::all(mask.0)
             }
             #[inline(always)]
-            fn two_pow_shifted(t: Self) -> Self {
-                $name($imp::two_pow_shifted(t.0))
+            fn exp_scale(t: Self) -> (Self, Self) {
+                let (s, tail) = $imp::exp_scale(t.0);
+                ($name(s), $name(tail))
             }
             #[inline(always)]
             fn select(mask: $mask, a: Self, b: Self) -> Self {
@@ -411,10 +416,6 @@ macro_rules! vector_lane {
             #[inline(always)]
             fn atan2_first_quadrant(a: Self, b: Self) -> Self {
                 atan2_by_select(a, b)
-            }
-            #[inline(always)]
-            fn div_pair(a0: Self, b0: Self, a1: Self, b1: Self) -> (Self, Self) {
-                (a0 / b0, a1 / b1)
             }
             #[inline(always)]
             fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
@@ -483,13 +484,6 @@ vector_lane!(
     "Four f64 lanes in one AVX register. Only ever created inside functions compiled with AVX2 that run after `is_x86_feature_detected!(\"avx2\")` (the Monte Carlo engine's four-lane driver): its operations execute AVX instructions."
 );
 
-/// 2ⁿ from the bits of t, one lane (the integer part of [`exp_fast`]).
-#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
-#[inline(always)]
-fn two_pow_lane(t: f64) -> f64 {
-    <f64 as Lane>::two_pow_shifted(t)
-}
-
 #[cfg(target_arch = "x86_64")]
 mod imp2 {
     //! SSE2 (part of the x86-64 baseline): every intrinsic below is always available and
@@ -544,13 +538,22 @@ mod imp2 {
         // SAFETY: SSE2 baseline.
         unsafe { _mm_movemask_pd(m) }
     }
+    /// [`super::exp_scale_lane`] for both lanes: the table indices go through integer
+    /// registers, the exponents are added in the vector register.
     #[inline(always)]
-    pub(super) fn two_pow_shifted(t: V) -> V {
-        // SAFETY: SSE2 baseline (64-bit integer lanes are SSE2 too).
+    pub(super) fn exp_scale(t: V) -> (V, V) {
+        let mask = (1 << super::EXP_TABLE_BITS) - 1;
+        // SAFETY: SSE2 baseline; the loads read rows of EXP_TABLE through references.
         unsafe {
-            let shift = _mm_castpd_si128(_mm_set1_pd(super::EXP_SHIFT));
-            let n = _mm_sub_epi64(_mm_castpd_si128(t), shift);
-            _mm_castsi128_pd(_mm_slli_epi64::<52>(_mm_add_epi64(n, _mm_set1_epi64x(1023))))
+            let bits = _mm_castpd_si128(t);
+            let j0 = (_mm_cvtsi128_si64(bits) & mask) as usize;
+            let j1 = (_mm_cvtsi128_si64(_mm_unpackhi_epi64(bits, bits)) & mask) as usize;
+            let row0 = _mm_loadu_pd(super::EXP_TABLE[j0].as_ptr());
+            let row1 = _mm_loadu_pd(super::EXP_TABLE[j1].as_ptr());
+            let k =
+                _mm_slli_epi64::<{ 52 - super::EXP_TABLE_BITS as i32 }>(_mm_andnot_si128(_mm_set1_epi64x(mask), bits));
+            let h = _mm_castpd_si128(_mm_unpacklo_pd(row0, row1));
+            (_mm_castsi128_pd(_mm_add_epi64(h, k)), _mm_unpackhi_pd(row0, row1))
         }
     }
 }
@@ -613,13 +616,24 @@ mod imp4 {
         // SAFETY: AVX2 is present (see the module docs).
         unsafe { _mm256_movemask_pd(m) }
     }
+    /// [`super::exp_scale_lane`] for four lanes: two gathers from the table, the exponents
+    /// added in the vector register.
     #[inline(always)]
-    pub(super) fn two_pow_shifted(t: V) -> V {
-        // SAFETY: AVX2 is present (see the module docs).
+    pub(super) fn exp_scale(t: V) -> (V, V) {
+        let mask = (1 << super::EXP_TABLE_BITS) - 1;
+        // SAFETY: AVX2 is present (see the module docs). The gathers read elements 2j and
+        // 2j + 1 of the 256 f64 of EXP_TABLE, j ≤ 127 (masked), so every read is inside it.
         unsafe {
-            let shift = _mm256_castpd_si256(_mm256_set1_pd(super::EXP_SHIFT));
-            let n = _mm256_sub_epi64(_mm256_castpd_si256(t), shift);
-            _mm256_castsi256_pd(_mm256_slli_epi64::<52>(_mm256_add_epi64(n, _mm256_set1_epi64x(1023))))
+            let bits = _mm256_castpd_si256(t);
+            let row = _mm256_slli_epi64::<1>(_mm256_and_si256(bits, _mm256_set1_epi64x(mask)));
+            let base = super::EXP_TABLE.as_ptr().cast::<f64>();
+            let h = _mm256_i64gather_pd::<8>(base, row);
+            let tail = _mm256_i64gather_pd::<8>(base, _mm256_add_epi64(row, _mm256_set1_epi64x(1)));
+            let k = _mm256_slli_epi64::<{ 52 - super::EXP_TABLE_BITS as i32 }>(_mm256_andnot_si256(
+                _mm256_set1_epi64x(mask),
+                bits,
+            ));
+            (_mm256_castsi256_pd(_mm256_add_epi64(_mm256_castpd_si256(h), k)), tail)
         }
     }
 }
@@ -657,7 +671,6 @@ mod imp2 {
         andnot(a, b) => bits(|x, y| !x & y, a, b);
         or(a, b) => bits(|x, y| x | y, a, b);
         xor(a, b) => bits(|x, y| x ^ y, a, b);
-        two_pow_shifted(t) => super::two_pow_lane(t);
     }
     pub(super) fn splat(v: f64) -> V {
         [v, v]
@@ -673,6 +686,10 @@ mod imp2 {
     }
     pub(super) fn movemask(m: V) -> i32 {
         i32::from(m[0].to_bits() >> 63 != 0) | (i32::from(m[1].to_bits() >> 63 != 0) << 1)
+    }
+    pub(super) fn exp_scale(t: V) -> (V, V) {
+        let (a, b) = (super::exp_scale_lane(t[0]), super::exp_scale_lane(t[1]));
+        ([a.0, b.0], [a.1, b.1])
     }
 }
 #[cfg(test)]
