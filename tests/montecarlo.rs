@@ -1,5 +1,6 @@
 //! Monte Carlo engine: reproducibility, thread independence, sharding, failures, input errors.
 
+use windborne::aero::{AeroCoefficients, AnalyticPlate, CoefficientModel};
 use windborne::gust::{GustSpec, StagePattern, UniformGust};
 use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
@@ -59,6 +60,67 @@ fn thread_count_does_not_change_outcomes_or_summaries() {
     assert_eq!(s1, three.run_summary().unwrap());
     // the summary of the full run is the streaming summary
     assert_eq!(r1.summary, s1);
+}
+
+#[test]
+fn many_tasks_out_of_order_fold_like_one_thread() {
+    // Two-step flights (0.1 s time limit), so that thousands are cheap: many more tasks
+    // than the threads' look-ahead window, chunks that straddle tasks (77 is coprime to the
+    // task size), and a range that does not start at 0.
+    let mut sc = kordi_scenario(45.0).unwrap();
+    sc.time_limit = 0.1;
+    let engine = |threads: usize| {
+        MonteCarlo::builder(sc.clone())
+            .flights(30_000)
+            .seed(3)
+            .threads(threads)
+            .chunk_size(77)
+            .build()
+            .unwrap()
+    };
+    let one = engine(1).run_range(1234..29_000).unwrap();
+    for threads in [2, 3] {
+        assert_eq!(
+            engine(threads).run_range(1234..29_000).unwrap(),
+            one,
+            "{threads} threads"
+        );
+    }
+    assert_eq!(one.range(), 1234..29_000);
+    assert_eq!(one.totals().tally.time_limit, 29_000 - 1234);
+}
+
+/// The analytic plate, but the `n`-th evaluation (counted over all threads) panics.
+#[derive(Clone, Copy)]
+struct PanicsOnce(u64);
+
+static EVALUATIONS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+impl CoefficientModel for PanicsOnce {
+    fn coefficients(&self, epsilon: f64, gamma: f64, aspect_ratio: f64) -> AeroCoefficients {
+        if EVALUATIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) == self.0 {
+            panic!("a model that fails once");
+        }
+        AnalyticPlate::default().coefficients(epsilon, gamma, aspect_ratio)
+    }
+}
+
+#[test]
+fn a_panic_in_one_flight_reaches_the_caller_on_every_thread_count() {
+    // one thread stops in the middle of a task while the others fly on (and would wait
+    // for that task's fold); the run must end with the panic, not hang
+    for threads in [1, 2, 3] {
+        let mc = MonteCarlo::builder(kordi_scenario(0.0).unwrap())
+            .flights(20_000)
+            .threads(threads)
+            .coefficients(PanicsOnce(
+                EVALUATIONS.load(std::sync::atomic::Ordering::Relaxed) + 50_000,
+            ))
+            .build()
+            .unwrap();
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| mc.run_summary()));
+        assert!(result.is_err(), "{threads} threads: the panic was lost");
+    }
 }
 
 #[test]

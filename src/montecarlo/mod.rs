@@ -36,19 +36,24 @@ use crate::scenario::Scenario;
 use crate::simulation::Simulation;
 use crate::wind::MeanWind;
 use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
+use std::collections::VecDeque;
 use std::ops::Range;
-use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Condvar, Mutex};
 
 /// Default reduction chunk, flights.
 pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
 
-/// Flights computed between two progress calls (and buffered for the ordered fold).
+/// Flights between two progress calls, and per task on one thread.
 const BATCH: u64 = 8192;
 
-/// Flights per parallel task (flown in lanes on one thread; the last flights of a task fly
-/// alone), and one task per rayon job.
-#[cfg(feature = "parallel")]
+/// Flights per task on several threads (flown in lanes on one thread; the last flights of a
+/// task fly alone).
 const TASK: u64 = 128;
+
+/// Tasks a thread may run ahead of the in-order fold (bounds the records held: about
+/// `WINDOW` · `TASK` flights' worth, one `BATCH`).
+const WINDOW: u64 = BATCH / TASK;
 
 /// How a flight ended: (V_H, contact), or the failure with the sampled V_H.
 type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
@@ -225,7 +230,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
         self.inner.lanes = lanes;
         self
     }
-    /// Progress callback, called from the calling thread after each batch of flights.
+    /// Progress callback `f(done, total)`, called each time another 8192 flights of the call
+    /// are folded into its results and once at the end (`done == total`), with `done`
+    /// strictly increasing. It may be called from any thread of the run, but never from two
+    /// at once (the calls are made under the fold's lock, so a slow callback slows the run).
     pub fn progress(mut self, f: impl Fn(u64, u64) + Send + Sync + 'static) -> Self {
         self.inner.progress = Some(Arc::new(f));
         self
@@ -481,31 +489,34 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         }
     }
 
-    /// Flies every flight of `range`, turning each into a `T` with `make`, into `out` (in
-    /// index order), in parallel where enabled: tasks of [`TASK`] consecutive flights, each
-    /// flown on one thread, [`Lanes`]-many at a time.
-    fn fill<T: Send>(
+    /// Flies every flight of `range` (in parallel where enabled), turning each into a `T`
+    /// with `make`; folds them into `summary` in index order, hands them, in index order and
+    /// in pieces, to `consume`, and reports progress.
+    fn drive<T: Send + Summarised>(
         &self,
         range: Range<u64>,
-        out: &mut Vec<T>,
+        summary: &mut Summary,
         make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
+        consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
+        self.check_range(&range)?;
         let proto = self.simulation()?;
-        out.clear();
-        match self.lane_count {
-            1 => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 1], r, o: &mut Vec<T>| {
+        let fold = Mutex::new(Fold::new(self, range.clone(), summary, consume));
+        self.in_pool(|| match self.lane_count {
+            1 => self.stream(&proto, range, &fold, &|sims: &mut [_; 1], r, o: &mut Vec<T>| {
                 self.fly_range::<f64, 1, T>(sims, r, o, &make)
             }),
             #[cfg(target_arch = "x86_64")]
-            4 => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 4], r, o: &mut Vec<T>| {
+            4 => self.stream(&proto, range, &fold, &|sims: &mut [_; 4], r, o: &mut Vec<T>| {
                 // SAFETY: `lane_count` is 4 only when `is_x86_feature_detected!("avx2")`
                 // said so at build time (`Lanes::resolve`).
                 unsafe { self.fly_range_avx2(sims, r, o, &make) }
             }),
-            _ => self.fill_lanes(&proto, range, out, &|sims: &mut [_; 2], r, o: &mut Vec<T>| {
+            _ => self.stream(&proto, range, &fold, &|sims: &mut [_; 2], r, o: &mut Vec<T>| {
                 self.fly_range::<F2, 2, T>(sims, r, o, &make)
             }),
-        }
+        })?;
+        fold.into_inner().unwrap_or_else(|e| e.into_inner()).finish();
         Ok(())
     }
 
@@ -522,41 +533,76 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.fly_range::<F4, 4, T>(sims, range, out, make)
     }
 
-    /// Runs `fly` over `range` in tasks (parallel where enabled), each on one thread's `N`
-    /// clones of `proto`.
-    fn fill_lanes<const N: usize, T: Send>(
+    /// Flies `range` in tasks of consecutive flights with `fly`, on every thread of the pool
+    /// (or on the calling thread alone), each thread on its own `N` clones of `proto`.
+    ///
+    /// There is no barrier between tasks: each thread takes the next task from a shared
+    /// counter and hands its records to `fold`, which folds every task as soon as all tasks
+    /// before it are folded (whichever thread completes the sequence does it). A thread does
+    /// not start a task more than [`WINDOW`] tasks ahead of the fold, which bounds memory.
+    /// Which thread flies which task never changes a record, and the fold is in index order,
+    /// so results do not depend on the schedule.
+    fn stream<const N: usize, T: Send + Summarised, K: FnMut(&mut Vec<T>) + Send>(
         &self,
         proto: &Simulation<GustSpec, &C>,
         range: Range<u64>,
-        out: &mut Vec<T>,
+        fold: &Mutex<Fold<'_, '_, C, W, T, K>>,
         fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) + Sync),
     ) {
+        let workers = self.workers();
+        // one thread: long tasks (a lane that empties refills from the same task)
+        let task = if workers == 1 { BATCH } else { TASK };
+        let tasks = (range.end - range.start).div_ceil(task);
+        let next = AtomicU64::new(0);
+        let room = Condvar::new();
+        let abort = AtomicBool::new(false);
+        let work = || {
+            // a panicking thread wakes the others, which then stop (the pool re-raises it)
+            let _guard = WakeOnPanic(&abort, &room);
+            let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
+            loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= tasks {
+                    return;
+                }
+                {
+                    let mut f = lock(fold);
+                    while k >= f.next_task + WINDOW && !abort.load(Ordering::Relaxed) {
+                        f = room.wait(f).unwrap_or_else(|e| e.into_inner());
+                    }
+                }
+                if abort.load(Ordering::Relaxed) {
+                    return;
+                }
+                let a = range.start + k * task;
+                let b = (a + task).min(range.end);
+                let mut part = Vec::with_capacity((b - a) as usize);
+                fly(&mut sims, a..b, &mut part);
+                if lock(fold).deposit(k, a, part) {
+                    room.notify_all();
+                }
+            }
+        };
         #[cfg(feature = "parallel")]
-        if self.threads != Some(1) {
-            use rayon::prelude::*;
-            let (start, end) = (range.start, range.end);
-            // one task per rayon job: rayon's adaptive splitting would otherwise hand a thread
-            // runs of dozens of tasks, and the batch would wait for the last long run
-            let parts: Vec<Vec<T>> = (0..(end - start).div_ceil(TASK) as usize)
-                .into_par_iter()
-                .with_max_len(1)
-                .map_init(
-                    || std::array::from_fn(|_| proto.clone()),
-                    |sims, k| {
-                        let a = start + k as u64 * TASK;
-                        let b = (a + TASK).min(end);
-                        let mut part = Vec::with_capacity((b - a) as usize);
-                        fly(sims, a..b, &mut part);
-                        part
-                    },
-                )
-                .collect();
-            out.extend(parts.into_iter().flatten());
+        if workers > 1 {
+            rayon::scope(|s| {
+                for _ in 1..workers {
+                    s.spawn(|_| work());
+                }
+                work();
+            });
             return;
         }
-        // one thread (or no `parallel` feature): on the calling thread, no pool
-        let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
-        fly(&mut sims, range, out);
+        work();
+    }
+
+    /// Threads that fly: the pool's (inside [`in_pool`](Self::in_pool)), or 1.
+    fn workers(&self) -> usize {
+        #[cfg(feature = "parallel")]
+        if self.threads != Some(1) {
+            return rayon::current_num_threads();
+        }
+        1
     }
 
     fn in_pool<T: Send>(&self, f: impl FnOnce() -> T + Send) -> Result<T> {
@@ -575,28 +621,6 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         Ok(f())
     }
 
-    /// Batches of `range` between progress calls, aligned to chunk boundaries.
-    fn batches(&self, range: Range<u64>) -> impl Iterator<Item = Range<u64>> {
-        let step = BATCH.div_ceil(self.chunk_size).max(1) * self.chunk_size;
-        let end = range.end;
-        let mut a = range.start;
-        std::iter::from_fn(move || {
-            if a >= end {
-                return None;
-            }
-            let b = ((a / step + 1) * step).min(end);
-            let r = a..b;
-            a = b;
-            Some(r)
-        })
-    }
-
-    fn report(&self, done: u64, total: u64) {
-        if let Some(p) = &self.progress {
-            p(done, total);
-        }
-    }
-
     fn check_range(&self, range: &Range<u64>) -> Result<()> {
         if range.start >= range.end {
             return Err(Error::InvalidParameter {
@@ -606,43 +630,6 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             });
         }
         Ok(())
-    }
-
-    /// Flies every flight of `range` in batches (in parallel where enabled), turning each
-    /// into a `T` with `make`, folds them into `summary` in index order, hands each batch
-    /// to `consume`, and reports progress.
-    fn drive<T: Send + Summarised>(
-        &self,
-        range: Range<u64>,
-        summary: &mut Summary,
-        make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
-        mut consume: impl FnMut(&mut Vec<T>) + Send,
-    ) -> Result<()> {
-        self.check_range(&range)?;
-        self.in_pool(|| {
-            let total = range.end - range.start;
-            let mut buf: Vec<T> = Vec::with_capacity(BATCH as usize + self.chunk_size as usize);
-            let mut done = 0;
-            for batch in self.batches(range.clone()) {
-                let first = batch.start;
-                done += batch.end - batch.start;
-                self.fill(batch, &mut buf, &make)?;
-                let mut current: Option<ChunkSummary> = None;
-                for (k, item) in buf.iter().enumerate() {
-                    let i = first + k as u64;
-                    if current.is_some() && i.is_multiple_of(self.chunk_size) {
-                        summary.push_chunk(current.take().expect("some"));
-                    }
-                    item.push_to(current.get_or_insert_with(|| ChunkSummary::new(i)));
-                }
-                if let Some(c) = current {
-                    summary.push_chunk(c);
-                }
-                consume(&mut buf);
-                self.report(done, total);
-            }
-            Ok(())
-        })?
     }
 
     /// Summary of all flights without storing them (memory independent of the flight count
@@ -703,5 +690,101 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             failures,
             summary,
         })
+    }
+}
+
+/// The in-order fold of [`MonteCarlo::stream`]: tasks arrive in any order and are folded
+/// into the summary, handed to `consume` and counted for progress in index order.
+struct Fold<'m, 's, C, W, T, K> {
+    mc: &'m MonteCarlo<C, W>,
+    total: u64,
+    summary: &'s mut Summary,
+    consume: K,
+    /// Task `next_task + j` in slot j once flown: (its first flight index, its records).
+    pending: VecDeque<Option<(u64, Vec<T>)>>,
+    /// The first task not folded yet.
+    next_task: u64,
+    /// The chunk being folded.
+    current: Option<ChunkSummary>,
+    done: u64,
+    /// Progress is reported when `done` reaches this (every [`BATCH`] flights, and at the end).
+    next_report: u64,
+}
+
+impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K> {
+    fn new(mc: &'m MonteCarlo<C, W>, range: Range<u64>, summary: &'s mut Summary, consume: K) -> Self {
+        Self {
+            mc,
+            total: range.end - range.start,
+            summary,
+            consume,
+            pending: VecDeque::new(),
+            next_task: 0,
+            current: None,
+            done: 0,
+            next_report: BATCH,
+        }
+    }
+
+    /// Stores task `k` (flights from index `first`) and folds every task that is now next
+    /// in order; returns whether any was folded.
+    fn deposit(&mut self, k: u64, first: u64, records: Vec<T>) -> bool {
+        let slot = (k - self.next_task) as usize;
+        if self.pending.len() <= slot {
+            self.pending.resize_with(slot + 1, || None);
+        }
+        self.pending[slot] = Some((first, records));
+        let mut folded = false;
+        while let Some(Some(_)) = self.pending.front() {
+            let (first, mut records) = self.pending.pop_front().flatten().expect("a flown task");
+            self.fold(first, &mut records);
+            self.next_task += 1;
+            folded = true;
+        }
+        folded
+    }
+
+    fn fold(&mut self, first: u64, records: &mut Vec<T>) {
+        let chunk = self.mc.chunk_size;
+        for (k, item) in records.iter().enumerate() {
+            let i = first + k as u64;
+            if self.current.is_some() && i.is_multiple_of(chunk) {
+                self.summary.push_chunk(self.current.take().expect("some"));
+            }
+            item.push_to(self.current.get_or_insert_with(|| ChunkSummary::new(i)));
+        }
+        self.done += records.len() as u64;
+        (self.consume)(records);
+        if self.done >= self.next_report || self.done == self.total {
+            self.next_report = (self.done / BATCH + 1) * BATCH;
+            if let Some(p) = &self.mc.progress {
+                p(self.done, self.total);
+            }
+        }
+    }
+
+    /// Pushes the last chunk.
+    fn finish(mut self) {
+        if let Some(c) = self.current.take() {
+            self.summary.push_chunk(c);
+        }
+    }
+}
+
+/// Locks the fold; a poisoned lock (a panicking thread) still gives the state, which is only
+/// read again to propagate the panic.
+fn lock<X>(m: &Mutex<X>) -> std::sync::MutexGuard<'_, X> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Sets the abort flag and wakes waiting threads when dropped during a panic.
+struct WakeOnPanic<'a>(&'a AtomicBool, &'a Condvar);
+
+impl Drop for WakeOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.0.store(true, Ordering::Relaxed);
+            self.1.notify_all();
+        }
     }
 }
