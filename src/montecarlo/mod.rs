@@ -558,7 +558,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         let abort = AtomicBool::new(false);
         let work = || {
             // a panicking thread wakes the others, which then stop (the pool re-raises it)
-            let _guard = WakeOnPanic(&abort, &room);
+            let _guard = WakeOnPanic(&abort, &room, fold);
             let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
             loop {
                 let k = next.fetch_add(1, Ordering::Relaxed);
@@ -777,13 +777,17 @@ fn lock<X>(m: &Mutex<X>) -> std::sync::MutexGuard<'_, X> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Sets the abort flag and wakes waiting threads when dropped during a panic.
-struct WakeOnPanic<'a>(&'a AtomicBool, &'a Condvar);
+/// Sets the abort flag and wakes waiting threads when dropped during a panic. The flag is
+/// set under the fold's lock, which a waiting thread holds from its test of the flag until
+/// it waits: set without it, the wake-up could come between the two and be lost.
+struct WakeOnPanic<'a, X>(&'a AtomicBool, &'a Condvar, &'a Mutex<X>);
 
-impl Drop for WakeOnPanic<'_> {
+impl<X> Drop for WakeOnPanic<'_, X> {
     fn drop(&mut self) {
         if std::thread::panicking() {
+            let held = lock(self.2);
             self.0.store(true, Ordering::Relaxed);
+            drop(held);
             self.1.notify_all();
         }
     }
