@@ -562,7 +562,7 @@ mod imp2 {
 mod imp4 {
     //! AVX and AVX2. Soundness: these functions are only inlined into, and only run from,
     //! the Monte Carlo engine's `#[target_feature(enable = "avx2")]` driver, which is only
-    //! called after `is_x86_feature_detected!("avx2")` (see `MonteCarlo::fill`), and from
+    //! called after `is_x86_feature_detected!("avx2")` (see `MonteCarlo::drive`), and from
     //! tests that check the same first.
     use std::arch::x86_64::*;
     pub(super) type V = __m256d;
