@@ -3,6 +3,8 @@
 //! crate, (c) gust factors and the flight-wind ratio calibrated together — all three in the
 //! paper's uniform wind without the source building — and (d) the open-country profile with
 //! the PRIME wake and the source building as a solid, gust factors calibrated per direction;
+//! (f) and (g) in the CFD field with local-turbulence or calibrated gusts; (h) and (i) those
+//! two with the roof-suction load (a model extension) and its internal-pressure sensitivity;
 //! V̄_mag fits with KS p-values; positions and speeds at x = 20 m and 30 m; the
 //! Lin–Letchford–Holmes speed check.
 //!
@@ -17,12 +19,19 @@ use windborne::aero::AnalyticPlate;
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
 use windborne::scenario::{
-    kordi_paper_scenario, kordi_scenario_with, wind_tunnel_targets, KordiField, Scenario, PAPER_SIMULATED,
+    kordi_paper_scenario, kordi_roof_pressure, kordi_scenario_with, wind_tunnel_targets, KordiField, Scenario,
+    KORDI_INTERNAL_CP, PAPER_SIMULATED,
 };
 use windborne::stats::{describe, fit_gumbel, fit_lognormal, ks_gumbel, ks_lognormal, GaussianKde};
 use windborne::studies::{calibrate, lin_letchford_holmes, Calibration, Parameter, SpeedPoint, TargetStats};
 
 const DIRS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
+/// Internal pressure coefficients of the roof-suction sensitivity (ASCE 7-16 Table 26.13-1:
+/// ±0.18 enclosed, +0.55 partially enclosed).
+const INTERNAL_CPS: [f64; 4] = [-0.18, 0.0, 0.18, 0.55];
+/// Reaches of the roof-suction sensitivity, m (the preset: one chord, 1.2 m; the release
+/// point is 0.23 m from the roof).
+const REACHES: [f64; 4] = [0.3, 0.6, 1.2, 2.4];
 const PLANES: [f64; 12] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0];
 
 struct Case {
@@ -92,17 +101,38 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             params: vec![],
             runs: vec![],
         },
+        Case {
+            label: "(h) as (g) + roof-suction load from the CFD roof pressures (model extension, C_p,i = +0.18), gust factors calibrated, r = 1",
+            params: vec![],
+            runs: vec![],
+        },
+        Case {
+            label: "(i) as (f) + roof-suction load from the CFD roof pressures (model extension, C_p,i = +0.18), nothing calibrated, r = 1",
+            params: vec![],
+            runs: vec![],
+        },
     ];
     let gust_grid: Vec<f64> = (0..=10).map(|k| 0.1 * k as f64).collect();
     let coarse: Vec<f64> = (0..=5).map(|k| 0.2 * k as f64).collect();
     let r_grid: Vec<f64> = (4..=10).map(|k| 0.1 * k as f64).collect();
-    let mut cal_errors = vec![vec![0.0; 5]; 6];
+    let mut cal_errors = vec![vec![0.0; 5]; cases.len()];
+    // (i) with other internal pressure coefficients: X_avg, V̄_mag mean, contact fraction
+    let mut internal_sensitivity: Vec<Vec<(f64, f64, f64)>> = vec![Vec::new(); 5];
+    // (i) with other reaches of the load
+    let mut reach_sensitivity: Vec<Vec<(f64, f64, f64)>> = vec![Vec::new(); 5];
     for (d, &dir) in DIRS.iter().enumerate() {
         let base = kordi_paper_scenario(dir)?;
         let wake = kordi_scenario_with(dir, KordiField::PrimeWake, true)?;
         let cfd = kordi_scenario_with(dir, KordiField::Cfd, true)?;
         let mut local = cfd.clone();
         local.gust = GustSpec::LocalTurbulence(LocalTurbulenceGust::isotropic());
+        let suction = |sc: &Scenario, internal_cp: f64| -> windborne::Result<Scenario> {
+            let mut sc = sc.clone();
+            sc.surface_pressure = Some(kordi_roof_pressure(dir, internal_cp)?);
+            Ok(sc)
+        };
+        let cfd_suction = suction(&cfd, KORDI_INTERNAL_CP)?;
+        let local_suction = suction(&local, KORDI_INTERNAL_CP)?;
         let targets = TargetStats::from(wind_tunnel_targets(dir).expect("tabulated"));
         let GustSpec::Uniform(g) = &base.gust else {
             unreachable!()
@@ -136,6 +166,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )?;
         let dd = cal(&wake, gusts())?;
         let gg = cal(&cfd, gusts())?;
+        let hh = cal(&cfd_suction, gusts())?;
         for (k, v) in [
             preset,
             b.best.values.clone(),
@@ -143,6 +174,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             dd.best.values.clone(),
             vec![],
             gg.best.values.clone(),
+            hh.best.values.clone(),
+            vec![],
         ]
         .into_iter()
         .enumerate()
@@ -151,6 +184,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 3 => wake.clone(),
                 4 => local.clone(),
                 5 => cfd.clone(),
+                6 => cfd_suction.clone(),
+                7 => local_suction.clone(),
                 _ => base.clone(),
             };
             set(&mut sc, &v)?;
@@ -159,6 +194,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             cal_errors[k][d] = targets.error(&r.summary.totals());
             cases[k].params.push(v);
             cases[k].runs.push(r);
+        }
+        for cp_i in INTERNAL_CPS {
+            let t = run(&suction(&local, cp_i)?, seed + 1)?.summary.totals();
+            internal_sensitivity[d].push((t.landing_x.mean, t.v_mag.mean, t.tally.contact_fraction()));
+        }
+        for reach in REACHES {
+            let mut sc = local_suction.clone();
+            if let Some(p) = sc.surface_pressure.as_mut() {
+                p.reach = reach;
+            }
+            let t = run(&sc, seed + 1)?.summary.totals();
+            reach_sensitivity[d].push((t.landing_x.mean, t.v_mag.mean, t.tally.contact_fraction()));
         }
         eprintln!("θ_w = {dir}° done ({:.0} s)", started.elapsed().as_secs_f64());
     }
@@ -177,8 +224,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
          the source building, as before; case (d) flies in the open-country log-law profile (z₀ = 0.03 m, an assumption: see \
          `BoundaryLayer::open_country`) with the PRIME wake of the source building (`BuildingWake`); cases (f) and (g) in the building's CFD \
          field (`data/cfd/`, `tools/cfd/README.md`; checks in `data/cfd/checks.md`), (f) with Ornstein–Uhlenbeck gusts from the CFD's k and ε \
-         (`LocalTurbulenceGust`) and nothing calibrated, (g) with calibrated uniform gusts. In (d), (f) and (g) the building is a solid that ends \
-         the flights that come down on it. \
+         (`LocalTurbulenceGust`) and nothing calibrated, (g) with calibrated uniform gusts; (h) and (i) are (g) and (f) with the roof's CFD surface \
+         pressure as a load on the panel near the roof (a model extension, see the section on hypothesis 6). In (d)–(i) the building is a solid \
+         that ends the flights that come down on it. \
          The landing statistics cover the panels that reach the ground; the share that ended on the building is the contact fraction. \
          Plots are in `validation/`. Took {{ELAPSED}} s on the 2-core development machine.\n",
         seed + 1
@@ -229,11 +277,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // every case side by side
     let _ = writeln!(md, "## Tables 5 and 6 side by side\n");
-    let _ = writeln!(md, "X_avg (m) and, in brackets, ε_Xavg; V̄_mag mean. The paper's own simulation is the column \"paper\"; (d) also gives its contact fraction (panels that ended on the source building, not in the statistics).\n");
-    const NAMES: [&str; 6] = ["(a)", "(b)", "(c)", "(d)", "(f)", "(g)"];
+    let _ = writeln!(md, "X_avg (m) and, in brackets, ε_Xavg; V̄_mag mean. The paper's own simulation is the column \"paper\"; the contact fractions of (d)–(i) (panels that ended on the source building, not in the statistics).\n");
+    const NAMES: [&str; 8] = ["(a)", "(b)", "(c)", "(d)", "(f)", "(g)", "(h)", "(i)"];
     let _ = writeln!(
         md,
-        "| θ_w | tunnel X_avg | paper | {} | contacts (d) / (f) / (g) | tunnel V̄_mag | paper | {} |",
+        "| θ_w | tunnel X_avg | paper | {} | contacts (d) / (f) / (g) / (h) / (i) | tunnel V̄_mag | paper | {} |",
         NAMES.join(" | "),
         NAMES.join(" | ")
     );
@@ -253,7 +301,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .iter()
             .map(|c| format!("{:.2}", c.runs[d].summary.totals().v_mag.mean))
             .collect();
-        let contacts: Vec<String> = [3, 4, 5]
+        let contacts: Vec<String> = [3, 4, 5, 6, 7]
             .iter()
             .map(|&k| format!("{:.3}", cases[k].runs[d].summary.totals().tally.contact_fraction()))
             .collect();
@@ -289,6 +337,56 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     let _ = writeln!(md, "- the paper: max |ε_Xavg| 21 %, max |ΔV̄_mag| at 15–45° 0.21\n");
+
+    // hypothesis 6: the roof-suction load, and how much its internal coefficient matters
+    let _ = writeln!(md, "## Roof suction at release (hypothesis 6, a model extension)\n");
+    let _ = writeln!(
+        md,
+        "Cases (h) and (i) add `SurfacePressureLoad`: the CFD's external roof pressure C_p,e (`data/cfd/kordi_<θ>_roof_cp.csv`) minus an internal \
+         coefficient C_p,i, times ½ ρ (r V_H)² over the panel's face (2×2 Gauss points, so it also turns the panel), along the panel's outward normal, \
+         faded to zero within one chord (1.2 m) of the building. C_p,i = +0.18 is ASCE 7-16's enclosed-building value with the sign that adds to the \
+         uplift. Below, case (i) (local turbulence, nothing calibrated) for four internal coefficients, beside (f) without the load: X_avg m \
+         (ε_Xavg), V̄_mag mean, contact fraction.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| θ_w | tunnel X_avg / V̄_mag | (f) no load | {} |",
+        INTERNAL_CPS.map(|c| format!("C_p,i = {c:+.2}")).join(" | ")
+    );
+    let _ = writeln!(md, "|{}", "---|".repeat(INTERNAL_CPS.len() + 3));
+    let sensitivity_rows = |md: &mut String, table: &[Vec<(f64, f64, f64)>]| {
+        for (d, &dir) in DIRS.iter().enumerate() {
+            let t = wind_tunnel_targets(dir).expect("tabulated");
+            let tx = t.x_mean.expect("x");
+            let cell = |x: f64, v: f64, c: f64| format!("{x:.1} ({:+.0} %), {v:.2}, {c:.2}", 100.0 * (x - tx) / tx);
+            let f = cases[4].runs[d].summary.totals();
+            let _ = writeln!(
+                md,
+                "| {dir}° | {tx:.0} / {} | {} | {} |",
+                t.v_mag_mean.map_or("–".into(), |v| format!("{v:.2}")),
+                cell(f.landing_x.mean, f.v_mag.mean, f.tally.contact_fraction()),
+                table[d]
+                    .iter()
+                    .map(|&(x, v, c)| cell(x, v, c))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
+            );
+        }
+        let _ = writeln!(md);
+    };
+    sensitivity_rows(&mut md, &internal_sensitivity);
+    let _ = writeln!(
+        md,
+        "The same with C_p,i = +0.18 and other reaches (the distance from the building over which the load fades out; the release point is 0.23 m \
+         from the roof, so a short reach gives only part of the load even at t = 0):\n"
+    );
+    let _ = writeln!(
+        md,
+        "| θ_w | tunnel X_avg / V̄_mag | (f) no load | {} |",
+        REACHES.map(|r| format!("reach {r} m")).join(" | ")
+    );
+    let _ = writeln!(md, "|{}", "---|".repeat(REACHES.len() + 3));
+    sensitivity_rows(&mut md, &reach_sensitivity);
 
     // V̄_mag fits for the preset case (Figs. 18, 19)
     let _ = writeln!(

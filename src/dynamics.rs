@@ -35,6 +35,16 @@ impl RigidState {
     }
 }
 
+/// A load on the plate besides its aerodynamic normal force and gravity (a model extension,
+/// e.g. [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad)).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ExternalLoad {
+    /// Force at the centroid, global axes, N.
+    pub force: DVec3,
+    /// Moment about the centroid, body axes, N m.
+    pub moment: DVec3,
+}
+
 /// Everything constant during a flight that the right-hand side needs: plate, air,
 /// gravity, model switches and coefficients (inertia precomputed).
 #[derive(Debug, Clone)]
@@ -129,6 +139,25 @@ impl<C: CoefficientModel> FlightModel<C> {
             velocity: d.velocity.into(),
             orientation: d.orientation.into(),
             angular_velocity: d.angular_velocity.into(),
+        }
+    }
+
+    /// [`derivative`](Self::derivative) with an external load: v̇ gains F/m and ω̇ gains
+    /// I⁻¹ M (body axes).
+    #[inline(always)]
+    pub(crate) fn derivative_lanes_loaded(
+        &self,
+        state: &LaneState<f64>,
+        wind: V3<f64>,
+        load: ExternalLoad,
+    ) -> LaneState<f64> {
+        let d = self.derivative_lanes(state, wind);
+        let force: V3<f64> = (load.force * self.inverse_mass).into();
+        let moment: V3<f64> = (load.moment * self.inverse_inertia).into();
+        LaneState {
+            velocity: d.velocity + force,
+            angular_velocity: d.angular_velocity + moment,
+            ..d
         }
     }
 

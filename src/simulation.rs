@@ -1,7 +1,7 @@
 //! The [`Simulation`] builder and driver: one plate, one flight, stepped or run to impact.
 
 use crate::aero::{AnalyticPlate, CoefficientModel};
-use crate::dynamics::FlightModel;
+use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::environment::{AeroOptions, Environment};
 use crate::error::{finite, finite_vec, positive, Error, Result};
 use crate::gust::{FlowPoint, GustModel, NoGust, StageClock};
@@ -10,10 +10,11 @@ use crate::lanes::Pack;
 use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
 use crate::state::RigidState;
-use crate::stepper::{first_root, rk4_step, rk4_step_lanes, HermiteSegment, StagePositions};
+use crate::stepper::{first_root, rk4_step, rk4_step_lanes, rk4_step_loaded, HermiteSegment, StagePositions};
 use crate::targets::{check_outside, Building, Facade, FacadePass};
-use crate::wind::{MeanWind, WindField, WindFieldSpec};
+use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
+use std::sync::Arc;
 
 /// Default RK4 step, s (the paper's choice).
 pub const DEFAULT_TIME_STEP: f64 = 0.05;
@@ -58,6 +59,7 @@ struct Settings {
     facades: Vec<Facade>,
     rng: FlightRng,
     field: WindFieldSpec,
+    pressure: Option<Arc<SurfacePressureLoad>>,
 }
 
 impl Default for SimulationBuilder {
@@ -77,6 +79,7 @@ impl Default for SimulationBuilder {
                 facades: Vec::new(),
                 rng: flight_rng(0, 0),
                 field: WindFieldSpec::Uniform,
+                pressure: None,
             },
             gust: NoGust,
             coefficients: AnalyticPlate::default(),
@@ -117,6 +120,13 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     /// or an `Arc<dyn WindField>`.
     pub fn wind_field(mut self, field: impl Into<WindFieldSpec>) -> Self {
         self.settings.field = field.into();
+        self
+    }
+    /// The roof's surface-pressure load near a building ([`SurfacePressureLoad`], a model
+    /// extension; default none). A flight with it is stepped one at a time, also in the
+    /// Monte Carlo engine's lanes.
+    pub fn surface_pressure(mut self, load: Option<SurfacePressureLoad>) -> Self {
+        self.settings.pressure = load.map(Arc::new);
         self
     }
     /// Gust model (default [`NoGust`]).
@@ -200,6 +210,9 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
         st.aero.validate()?;
         st.wind.validate()?;
         st.field.validate()?;
+        if let Some(p) = &st.pressure {
+            p.validate()?;
+        }
         gust.validate()?;
         positive("time_step", st.time_step)?;
         positive("time_limit", st.time_limit)?;
@@ -213,6 +226,7 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
             gust,
             wind: st.wind,
             field: st.field,
+            pressure: st.pressure,
             rng: st.rng,
             h: st.time_step,
             ground: st.ground_height,
@@ -243,6 +257,7 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     gust: G,
     wind: MeanWind,
     field: WindFieldSpec,
+    pressure: Option<Arc<SurfacePressureLoad>>,
     rng: FlightRng,
     h: f64,
     ground: f64,
@@ -263,6 +278,9 @@ const PASS_CAPACITY: usize = 16;
 /// How a step evaluates the normalised mean wind: a type, so that each kind of field gets its
 /// own monomorphised step (the uniform field never needs the stage position).
 pub(crate) trait MeanWindOf: StagePositions {
+    /// True for flights with an [`ExternalLoad`] model ([`SurfacePressureLoad`]): stepped one
+    /// at a time by [`rk4_step_loaded`].
+    const LOADED: bool = false;
     /// u(x, t) of `field`.
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3;
 }
@@ -289,6 +307,21 @@ impl StagePositions for FieldMean {
 }
 
 impl MeanWindOf for FieldMean {
+    #[inline(always)]
+    fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
+        field.velocity(position, time)
+    }
+}
+
+/// Any field, with the surface-pressure load: one flight at a time.
+pub(crate) struct LoadedMean;
+
+impl StagePositions for LoadedMean {
+    const NEEDED: bool = true;
+}
+
+impl MeanWindOf for LoadedMean {
+    const LOADED: bool = true;
     #[inline(always)]
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
         field.velocity(position, time)
@@ -358,6 +391,10 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// The mean wind field's shape.
     pub fn wind_field(&self) -> &WindFieldSpec {
         &self.field
+    }
+    /// The surface-pressure load, if any.
+    pub fn surface_pressure(&self) -> Option<&SurfacePressureLoad> {
+        self.pressure.as_deref()
     }
     /// The wind W = r V_H u(x, t), m/s, of the mean field (no gust) at a global position.
     pub fn mean_wind_at(&self, position: DVec3, time: f64) -> DVec3 {
@@ -488,7 +525,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// [`contact`](Self::contact) and [`crossings`](Self::crossings).
     pub fn run_to_contact(&mut self) -> Result<Contact> {
         // one loop per kind of field, each its own function (see `advance`)
-        if self.field.is_uniform() {
+        if self.pressure.is_some() {
+            self.run_with::<LoadedMean>()
+        } else if self.field.is_uniform() {
             self.run_with::<UniformMean>()
         } else {
             self.run_with::<FieldMean>()
@@ -516,7 +555,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     fn advance(&mut self) -> Result<bool> {
         // the uniform field is a monomorphised path of its own: it never needs the stage
         // position, and the paper's flights keep their speed
-        if self.field.is_uniform() {
+        if self.pressure.is_some() {
+            self.advance_in::<LoadedMean>()
+        } else if self.field.is_uniform() {
             self.advance_in::<UniformMean>()
         } else {
             self.advance_in::<FieldMean>()
@@ -526,6 +567,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// [`advance`](Self::advance) with the normalised mean wind of `M`.
     #[inline(always)]
     fn advance_in<M: MeanWindOf>(&mut self) -> Result<bool> {
+        if M::LOADED {
+            return self.advance_loaded::<M>();
+        }
         let t = self.step_start()?;
         let n = self.step_index;
         let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
@@ -537,6 +581,30 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 elapsed,
             };
             stage_wind::<M, G>(gust, rng, wind, field, clock, position)
+        });
+        self.step_end(t, next)
+    }
+
+    /// [`advance_in`](Self::advance_in) with the surface-pressure load at every stage.
+    #[inline(never)]
+    fn advance_loaded<M: MeanWindOf>(&mut self) -> Result<bool> {
+        let t = self.step_start()?;
+        let n = self.step_index;
+        let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
+        let (pressure, plate) = (self.pressure.as_deref(), self.model.plate());
+        let q = 0.5 * self.model.environment().air_density * wind.u_x() * wind.u_x();
+        let next = rk4_step_loaded(&self.model, &self.state, t, self.h, |stage, time, elapsed, s| {
+            let clock = StageClock {
+                step: n,
+                stage,
+                time,
+                elapsed,
+            };
+            let w = stage_wind::<M, G>(gust, rng, wind, field, clock, s.position);
+            let load = pressure.map_or(ExternalLoad::default(), |p| {
+                p.load(plate, s.position, s.orientation.normalize(), q)
+            });
+            (w, load)
         });
         self.step_end(t, next)
     }
@@ -554,6 +622,10 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     pub(crate) fn advance_lanes<T: Pack<N>, const N: usize, M: MeanWindOf>(
         mut sims: [&mut Self; N],
     ) -> [Result<bool>; N] {
+        if M::LOADED {
+            // the load needs each stage's attitude: these flights step one at a time
+            return std::array::from_fn(|k| sims[k].advance_in::<M>());
+        }
         let mut t = [0.0; N];
         for j in 0..N {
             match sims[j].step_start() {

@@ -1,7 +1,7 @@
 //! Classical RK4 (PHYSICS.md §2) and event location inside a step (§5).
 
 use crate::aero::CoefficientModel;
-use crate::dynamics::FlightModel;
+use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::lanes::{Lane, LaneState, Pack, V3};
 use crate::state::RigidState;
 use glam::DVec3;
@@ -20,15 +20,30 @@ pub fn rk4_step<C: CoefficientModel>(
     h: f64,
     mut wind: impl FnMut(u8, f64, f64, DVec3) -> DVec3,
 ) -> RigidState {
-    rk4_lanes(
-        model,
-        &LaneState::from(state),
-        h,
-        |stage, c, elapsed, position: V3<f64>| {
-            let time = if stage == 0 { t } else { t + c };
-            wind(stage, time, elapsed, position.into()).into()
-        },
-    )
+    rk4_lanes(&LaneState::from(state), h, |stage, c, elapsed, s: &LaneState<f64>| {
+        let time = if stage == 0 { t } else { t + c };
+        model.derivative_lanes(s, wind(stage, time, elapsed, s.position.into()).into())
+    })
+    .into()
+}
+
+/// [`rk4_step`] with an external load added at every stage: `stage(stage, stage_time,
+/// elapsed, stage_state)` gives the wind (m/s) and the load ([`ExternalLoad`]) on the stage
+/// state (with its unnormalised quaternion). For load models that need the orientation, such
+/// as [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad); one flight at a time.
+#[inline]
+pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
+    model: &FlightModel<C>,
+    state: &RigidState,
+    t: f64,
+    h: f64,
+    mut stage: impl FnMut(u8, f64, f64, &RigidState) -> (DVec3, ExternalLoad),
+) -> RigidState {
+    rk4_lanes(&LaneState::from(state), h, |k, c, elapsed, s: &LaneState<f64>| {
+        let time = if k == 0 { t } else { t + c };
+        let (wind, load) = stage(k, time, elapsed, &RigidState::from(*s));
+        model.derivative_lanes_loaded(s, wind.into(), load)
+    })
     .into()
 }
 
@@ -48,18 +63,18 @@ pub(crate) fn rk4_step_lanes<T: Pack<N>, const N: usize, C: CoefficientModel, P:
     h: f64,
     mut wind: impl FnMut(usize, u8, f64, f64, DVec3) -> DVec3,
 ) -> [RigidState; N] {
-    rk4_lanes::<T, C>(
-        model,
-        &LaneState::pack(states),
-        h,
-        |stage, c, elapsed, position: V3<T>| {
-            let positions: [DVec3; N] = if P::NEEDED { position.unpack() } else { [DVec3::ZERO; N] };
-            V3::pack(std::array::from_fn(|j| {
-                let time = if stage == 0 { t[j] } else { t[j] + c };
-                wind(j, stage, time, elapsed, positions[j])
-            }))
-        },
-    )
+    rk4_lanes::<T>(&LaneState::pack(states), h, |stage, c, elapsed, s: &LaneState<T>| {
+        let positions: [DVec3; N] = if P::NEEDED {
+            s.position.unpack()
+        } else {
+            [DVec3::ZERO; N]
+        };
+        let w = V3::pack(std::array::from_fn(|j| {
+            let time = if stage == 0 { t[j] } else { t[j] + c };
+            wind(j, stage, time, elapsed, positions[j])
+        }));
+        model.derivative_lanes(s, w)
+    })
     .unpack()
 }
 
@@ -69,14 +84,13 @@ pub(crate) trait StagePositions {
     const NEEDED: bool;
 }
 
-/// The RK4 step over lanes; `wind(stage, c, elapsed, position)` gets the stage's offset c
-/// from the step's start (0, h/2, h/2, h) and the stage state's position.
+/// The RK4 step over lanes; `derivative(stage, c, elapsed, stage_state)` gets the stage's
+/// offset c from the step's start (0, h/2, h/2, h) and returns f at the stage state.
 #[inline(always)]
-fn rk4_lanes<T: Lane, C: CoefficientModel>(
-    model: &FlightModel<C>,
+fn rk4_lanes<T: Lane>(
     state: &LaneState<T>,
     h: f64,
-    mut wind: impl FnMut(u8, f64, f64, V3<T>) -> V3<T>,
+    mut derivative: impl FnMut(u8, f64, f64, &LaneState<T>) -> LaneState<T>,
 ) -> LaneState<T> {
     let half = 0.5 * h;
     // The four stages in one loop, so the (inlined) derivative appears once in the machine
@@ -84,13 +98,13 @@ fn rk4_lanes<T: Lane, C: CoefficientModel>(
     // f(t + c_i, s + c_i k_{i−1}) and adds w_i k_i to the sum; the arithmetic, and its order,
     // are exactly those of the four stages written out (k1 + 2k2 + 2k3 + k4; w = 1 is exact).
     const WEIGHT: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
-    let mut k = model.derivative_lanes(state, wind(0, 0.0, 0.0, state.position));
+    let mut k = derivative(0, 0.0, 0.0, state);
     let mut sum = k;
     for stage in 1..4u8 {
         let c = if stage == 3 { h } else { half };
         let elapsed = if stage == 2 { 0.0 } else { half };
         let s = state.add_scaled(T::splat(c), &k);
-        k = model.derivative_lanes(&s, wind(stage, c, elapsed, s.position));
+        k = derivative(stage, c, elapsed, &s);
         let w = T::splat(WEIGHT[usize::from(stage)]);
         sum = LaneState {
             position: sum.position + k.position * w,

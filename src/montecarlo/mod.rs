@@ -33,7 +33,7 @@ use crate::lanes::F4;
 use crate::lanes::{Pack, F2};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
-use crate::simulation::{FieldMean, MeanWindOf, Simulation, UniformMean};
+use crate::simulation::{FieldMean, LoadedMean, MeanWindOf, Simulation, UniformMean};
 use crate::wind::MeanWind;
 use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
 use std::collections::VecDeque;
@@ -500,7 +500,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
         // the kind of field is chosen once per run: each lane loop holds one copy of the step
-        if self.scenario.wind_field.is_uniform() {
+        if self.scenario.surface_pressure.is_some() {
+            self.drive_in::<T, LoadedMean>(range, summary, make, consume)
+        } else if self.scenario.wind_field.is_uniform() {
             self.drive_in::<T, UniformMean>(range, summary, make, consume)
         } else {
             self.drive_in::<T, FieldMean>(range, summary, make, consume)

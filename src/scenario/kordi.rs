@@ -6,7 +6,9 @@ use crate::gust::{GustSpec, StagePattern, UniformGust};
 use crate::plate::Plate;
 use crate::state::RigidState;
 use crate::targets::Building;
-use crate::wind::{BoundaryLayer, BuildingWake, GridPlacement, GriddedField, WindFieldSpec};
+use crate::wind::{
+    BoundaryLayer, BuildingWake, GridPlacement, GriddedField, RoofPressureMap, SurfacePressureLoad, WindFieldSpec,
+};
 use crate::wind_speed::{Gumbel, WindSpeedSpec};
 use glam::DVec3;
 
@@ -319,16 +321,39 @@ pub const CFD_DIRECTIONS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 /// and placed by [`kordi_placed_grid`]. Errors: an untabulated direction (naming it),
 /// or a missing or unreadable file.
 pub fn kordi_cfd_field(direction_deg: f64) -> Result<GriddedField> {
+    kordi_placed_grid(GriddedField::load(cfd_data(direction_deg, ".wbg.gz")?)?)
+}
+
+/// `data/cfd/kordi_<θ><suffix>` under the crate's directory, for a tabulated CFD direction.
+fn cfd_data(direction_deg: f64, suffix: &str) -> Result<std::path::PathBuf> {
     let d = finite("direction_deg", direction_deg)?;
     if !CFD_DIRECTIONS.contains(&d) {
         return Err(Error::InvalidParameter {
             name: "direction_deg",
             value: d,
-            reason: "the CFD field exists for 0, 15, 30, 45 and 60 degrees only",
+            reason: "the CFD data exist for 0, 15, 30, 45 and 60 degrees only",
         });
     }
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("data/cfd/kordi_{d}.wbg.gz"));
-    kordi_placed_grid(GriddedField::load(path)?)
+    Ok(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("data/cfd/kordi_{d}{suffix}")))
+}
+
+/// Internal pressure coefficient of the Kordi roof-suction preset: +0.18, ASCE 7-16
+/// Table 26.13-1 for an enclosed building, with the sign that adds to the uplift.
+pub const KORDI_INTERNAL_CP: f64 = 0.18;
+
+/// The roof-suction load of the Kordi building for a tabulated direction (a model extension,
+/// [`SurfacePressureLoad`]): the CFD's roof-surface C_p (`data/cfd/kordi_<θ>_roof_cp.csv`,
+/// exported by tools/cfd), the internal coefficient `internal_cp` (the preset:
+/// [`KORDI_INTERNAL_CP`]) and a reach of one chord of the Table-1 panel (1.2 m). Errors: an
+/// untabulated direction, a non-finite `internal_cp`, a missing or unreadable file.
+pub fn kordi_roof_pressure(direction_deg: f64, internal_cp: f64) -> Result<SurfacePressureLoad> {
+    let map = RoofPressureMap::load(cfd_data(direction_deg, "_roof_cp.csv")?)?;
+    SurfacePressureLoad::new(
+        Building::kordi(direction_deg.to_radians()),
+        map,
+        internal_cp,
+        &Plate::roof_sheathing(),
+    )
 }
 
 /// A gridded field of the Kordi building placed as the presets place theirs: in the global

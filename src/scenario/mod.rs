@@ -3,9 +3,10 @@
 mod kordi;
 
 pub use kordi::{
-    interpolated_row, kordi_cfd_field, kordi_paper_scenario, kordi_placed_grid, kordi_scenario, kordi_scenario_with,
-    preset_gust_factors, rotate_y, start_state, wind_tunnel_targets, KordiField, KordiRow, WindTunnelTargets,
-    CFD_DIRECTIONS, KORDI_ROWS, MEAN_ROOF_HEIGHT, PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
+    interpolated_row, kordi_cfd_field, kordi_paper_scenario, kordi_placed_grid, kordi_roof_pressure, kordi_scenario,
+    kordi_scenario_with, preset_gust_factors, rotate_y, start_state, wind_tunnel_targets, KordiField, KordiRow,
+    WindTunnelTargets, CFD_DIRECTIONS, KORDI_INTERNAL_CP, KORDI_ROWS, MEAN_ROOF_HEIGHT, PAPER_SIMULATED, RELEASE_POINT,
+    ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
 
 use crate::aero::CoefficientModel;
@@ -16,7 +17,7 @@ use crate::plate::Plate;
 use crate::simulation::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
 use crate::state::RigidState;
 use crate::targets::{Building, Facade};
-use crate::wind::{WindField, WindFieldSpec};
+use crate::wind::{SurfacePressureLoad, WindField, WindFieldSpec};
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use glam::{DQuat, DVec3};
 
@@ -37,6 +38,10 @@ pub struct Scenario {
     /// Shape of the mean wind field (default: uniform, the paper's wind).
     #[cfg_attr(feature = "serde", serde(default))]
     pub wind_field: WindFieldSpec,
+    /// The roof's surface-pressure load on the panel near the source building (a model
+    /// extension beyond the paper; default none).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
+    pub surface_pressure: Option<SurfacePressureLoad>,
     /// Gust model.
     pub gust: GustSpec,
     /// Air and gravity.
@@ -71,6 +76,7 @@ impl Default for Scenario {
             wind_speed: WindSpeedSpec::Fixed(40.0),
             flight_wind_ratio: 1.0,
             wind_field: WindFieldSpec::Uniform,
+            surface_pressure: None,
             gust: GustSpec::None,
             environment: Environment::default(),
             aero: AeroOptions::default(),
@@ -110,6 +116,7 @@ impl Scenario {
             .initial_state(self.initial_state)
             .flight_wind_ratio(self.flight_wind_ratio)
             .wind_field(self.wind_field.clone())
+            .surface_pressure(self.surface_pressure.clone())
             .gust(self.gust.clone())
             .coefficients(coefficients)
             .environment(self.environment)
@@ -130,6 +137,9 @@ impl Scenario {
         non_negative("scenario.flight_wind_ratio", self.flight_wind_ratio)?;
         positive("scenario.time_step", self.time_step)?;
         self.wind_field.validate()?;
+        if let Some(p) = &self.surface_pressure {
+            p.validate()?;
+        }
         Ok(())
     }
 }

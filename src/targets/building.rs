@@ -230,10 +230,23 @@ impl Building {
         (FACES[k], self.planes[k].0)
     }
 
+    /// `p` (global, m) in the building's own axes: origin at the footprint centre on the base,
+    /// x across the ridge, y up, z along the ridge (the inverse of the heading rotation).
+    pub fn to_local(&self, p: DVec3) -> DVec3 {
+        rotate_y(p - self.centre, -self.heading)
+    }
+
+    /// Outward unit normal (global) of the roof slope on `p`'s side of the ridge: the
+    /// −x slope for local x < 0, the +x slope otherwise.
+    pub fn roof_normal(&self, p: DVec3) -> DVec3 {
+        let k = if self.to_local(p).x < 0.0 { 4 } else { 5 };
+        self.planes[k].0
+    }
+
     /// Position on a face: for walls (horizontal offset along the wall from its centre line,
     /// height above the base); for roofs (offset along the ridge, height above the base), m.
     pub fn face_coordinates(&self, face: Face, p: DVec3) -> (f64, f64) {
-        let local = rotate_y(p - self.centre, -self.heading);
+        let local = self.to_local(p);
         match face {
             Face::WallMinusU | Face::WallPlusU | Face::RoofMinusU | Face::RoofPlusU => (local.z, local.y),
             Face::WallMinusW | Face::WallPlusW => (local.x, local.y),

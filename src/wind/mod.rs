@@ -28,17 +28,22 @@
 //!   CFD or measurements, with C¹ tricubic interpolation.
 //! * Any user type implementing [`WindField`], through [`WindFieldSpec::Custom`].
 //!
+//! A building's surface pressure can also load a panel near its roof:
+//! [`SurfacePressureLoad`], a model extension beyond the paper.
+//!
 //! Every field is evaluated per flight, in scalar arithmetic: a flight flown in a Monte Carlo
 //! lane sees exactly the bits it sees flown alone.
 
 mod grid;
 mod grid_io;
 mod profile;
+mod surface_pressure;
 mod wake;
 
 pub use grid::{GridPlacement, GriddedField};
 pub use grid_io::GridPrecision;
 pub use profile::{BoundaryLayer, ProfileLaw, OPEN_COUNTRY_ROUGHNESS};
+pub use surface_pressure::{RoofPressureMap, SurfacePressureLoad};
 pub use wake::{BuildingWake, WakeGeometry};
 
 use crate::error::{non_negative, Result};

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Continues a solved case for EXTRA iterations with OpenFOAM's fieldAverage (iteration-based
-# means of U, k and epsilon), for a steady RANS solution that oscillates instead of
-# converging. export.py then samples UMean, kMean and epsilonMean.
+# means of U, k, epsilon and p), for a steady RANS solution that oscillates instead of
+# converging. export.py then samples UMean, kMean and epsilonMean, and pMean on the building.
 #   average_case.sh CASE_DIR [EXTRA_ITERATIONS=400]
 set -euo pipefail
 case_dir=$1; extra=${2:-400}
@@ -23,6 +23,7 @@ fieldAverage1
         U       { mean on; prime2Mean off; base iteration; }
         k       { mean on; prime2Mean off; base iteration; }
         epsilon { mean on; prime2Mean off; base iteration; }
+        p       { mean on; prime2Mean off; base iteration; }
     );
 }
 DICT

@@ -63,7 +63,17 @@ def inside_building(theta, x, y, z):
     return y < roof
 
 
+def latest_time(case):
+    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.]+", d)), key=float)[-1]
+
+
+def pressure_name(case):
+    """`pMean` when the case's latest time has an iteration mean of p, else `p`."""
+    return "pMean" if os.path.exists(f"{case}/{latest_time(case)}/pMean") else "p"
+
+
 def write_sample_dict(case, theta, fields):
+    """`fields`: the grid's U, k, epsilon names, then the surface pressure's name."""
     pts = []
     for x in GRID_X:
         for y in GRID_Y:
@@ -79,7 +89,7 @@ def write_sample_dict(case, theta, fields):
         libs            (sampling);
         interpolationScheme cellPoint;
         setFormat       raw;
-        fields          ({' '.join(fields)});
+        fields          ({' '.join(fields[:-1])});
         #include        "gridPoints"
         sets
         (
@@ -92,7 +102,7 @@ def write_sample_dict(case, theta, fields):
         libs            (sampling);
         interpolationScheme cell;
         surfaceFormat   raw;
-        fields          (p);
+        fields          ({fields[-1]});
         surfaces
         (
             building {{ type patch; patches (building); interpolate false; }}
@@ -116,8 +126,10 @@ def sample(case, theta):
     # an averaged case (average_case.sh) is sampled in its iteration means
     suffix = "Mean" if os.path.exists(f"{case}/averaged.txt") else ""
     names = [f"U{suffix}", f"k{suffix}", f"epsilon{suffix}"]
-    write_sample_dict(case, theta, names)
-    subprocess.run(["postProcess", "-dict", "system/sampleGrid", "-latestTime", "-fields", "(" + " ".join(names + ["p"]) + ")"], cwd=case, env=env(),
+    # the surface pressure: its iteration mean where the averaging included p
+    p_name = pressure_name(case)
+    write_sample_dict(case, theta, names + [p_name])
+    subprocess.run(["postProcess", "-dict", "system/sampleGrid", "-latestTime", "-fields", "(" + " ".join(names + [p_name]) + ")"], cwd=case, env=env(),
                    check=True, stdout=open(f"{case}/log.sampleGrid", "w"), stderr=subprocess.STDOUT)
     times = sorted(glob.glob(f"{case}/postProcessing/gridSample/*"), key=lambda p: float(os.path.basename(p)))
     d = times[-1]
@@ -203,19 +215,30 @@ def convergence(case):
     return int(its[-1]) if its else 0, res, converged, change
 
 
-def pressure_zones(case, theta):
-    """Mean Cp per building zone; p relative to the upstream probe at roof height."""
+def surface_cp(case, theta):
+    """(zone, u, w, Cp) of every building face, in the building's axes (u across the ridge,
+    w along it, m); p (its iteration mean in an averaged case) relative to the upstream probe
+    at roof height (averaged over the same iterations in an averaged case)."""
     rows = probe_rows(case, "p")
-    p_ref = rows[-1][5] if rows else 0.0  # fifth probe: (-30, 0, 6.76) upstream
-    files = glob.glob(f"{case}/postProcessing/buildingPressure/*/building.raw") + \
-        glob.glob(f"{case}/postProcessing/buildingPressure/*/p_building.raw")
+    if not rows:
+        return []
+    mean_name = pressure_name(case)
+    if mean_name == "pMean":
+        first = int(open(f"{case}/averaged.txt").read().split()[2].split("-")[0])
+        window = [r for r in rows if r[0] > first]
+        p_ref = sum(r[5] for r in window) / len(window)  # fifth probe: (-30, 0, 6.76) upstream
+    else:
+        p_ref = rows[-1][5]
+    files = [f for f in glob.glob(f"{case}/postProcessing/buildingPressure/*/*building.raw")
+             if os.path.basename(f) in (f"{mean_name}_building.raw", "building.raw")]
     if not files:
-        return {}
+        return []
+    latest = sorted(files, key=lambda f: float(f.split("/")[-2]))[-1]
     a = -math.radians(theta)
     c, s = math.cos(a), math.sin(a)
-    zones = {}
+    out = []
     hw, hl = 0.5 * mc.WIDTH, 0.5 * mc.LENGTH
-    for r in read_columns(sorted(files)[-1]):
+    for r in read_columns(latest):
         X, Y, Z, p = r[0], r[1], r[2], r[3]
         x, y, z = X, Z, -Y
         u = x * c - z * s
@@ -231,8 +254,49 @@ def pressure_zones(case, theta):
             zone = "windward roof" if u < 0 else "leeward roof"
         else:
             continue
+        out.append((zone, u, w, cp))
+    return out
+
+
+def pressure_zones(case, theta):
+    """Mean and minimum Cp and face count per building zone."""
+    zones = {}
+    for zone, _, _, cp in surface_cp(case, theta):
         zones.setdefault(zone, []).append(cp)
     return {k: (sum(v) / len(v), min(v), len(v)) for k, v in zones.items()}
+
+
+# roof pressure map nodes, building axes (m): 19 across the ridge, 21 along it, edges included
+ROOF_U = [round(-0.5 * mc.WIDTH + i * mc.WIDTH / 18, 6) for i in range(19)]
+ROOF_W = [round(-0.5 * mc.LENGTH + j * mc.LENGTH / 20, 6) for j in range(21)]
+ROOF_SIGMA = 0.35  # m, Gaussian weight of the face centres around a node
+
+
+def write_roof_map(path, case, theta):
+    """The roof's Cp on the ROOF_U × ROOF_W nodes (windborne's RoofPressureMap CSV): at each
+    node the Gaussian-weighted (σ = 0.35 m, cut off at 3σ) mean of the roof faces on its side
+    of the ridge (both sides on the ridge line)."""
+    faces = [(u, w, cp) for zone, u, w, cp in surface_cp(case, theta) if zone.endswith("roof")]
+    lines = [f"# Kordi building roof: external Cp = (p - p_inf)/(0.5 U_ref^2), U_ref = {U_REF} m/s at 6.76 m,",
+             f"# from OpenFOAM case {os.path.basename(case)} (tools/cfd/export.py); building axes: u across the ridge",
+             f"# (u < 0 faces the wind at 0 deg), w along it, m; {len(faces)} roof faces, Gaussian sigma {ROOF_SIGMA} m",
+             "u,w,cp"]
+    for u in ROOF_U:
+        for w in ROOF_W:
+            num = den = 0.0
+            for fu, fw, cp in faces:
+                if u != 0 and fu * u < 0:
+                    continue
+                d2 = (fu - u) ** 2 + (fw - w) ** 2
+                if d2 > 9 * ROOF_SIGMA ** 2:
+                    continue
+                wt = math.exp(-0.5 * d2 / ROOF_SIGMA ** 2)
+                num += wt * cp
+                den += wt
+            if den == 0:
+                raise SystemExit(f"{case}: no roof face near node ({u}, {w})")
+            lines.append(f"{u:.4f},{w:.4f},{num / den:.4f}")
+    open(path, "w").write("\n".join(lines) + "\n")
 
 
 def reattachment(channels):
@@ -289,6 +353,7 @@ def main():
         sampled[name] = (theta, ch, missing)
         if mesh == "base":
             write_grid(f"{a.out}/kordi_{deg}.wbg.gz", ch)
+            write_roof_map(f"{a.out}/kordi_{deg}_roof_cp.csv", case, theta)
     lines += ["", "## Mesh sensitivity (0°, base against coarse mesh)", ""]
     if "kordi_0_base" in sampled and "kordi_0_coarse" in sampled:
         b, c = sampled["kordi_0_base"][1], sampled["kordi_0_coarse"][1]
