@@ -146,6 +146,10 @@ fn wind_fields(c: &mut Criterion) {
         ),
         ("profile_wake_building", wake),
         ("gridded_wake_building", gridded),
+        (
+            "cfd_grid_building",
+            kordi_scenario_with(0.0, KordiField::Cfd, true).unwrap(),
+        ),
     ] {
         let mc = MonteCarlo::builder(sc)
             .flights(flights)

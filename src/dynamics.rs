@@ -142,16 +142,10 @@ impl<C: CoefficientModel> FlightModel<C> {
         }
     }
 
-    /// [`derivative`](Self::derivative) with an external load: v̇ gains F/m and ω̇ gains
-    /// I⁻¹ M (body axes).
+    /// A derivative `d` with an external load added: v̇ gains F/m and ω̇ gains I⁻¹ M (body
+    /// axes).
     #[inline(always)]
-    pub(crate) fn derivative_lanes_loaded(
-        &self,
-        state: &LaneState<f64>,
-        wind: V3<f64>,
-        load: ExternalLoad,
-    ) -> LaneState<f64> {
-        let d = self.derivative_lanes(state, wind);
+    pub(crate) fn add_load(&self, d: LaneState<f64>, load: ExternalLoad) -> LaneState<f64> {
         let force: V3<f64> = (load.force * self.inverse_mass).into();
         let moment: V3<f64> = (load.moment * self.inverse_inertia).into();
         LaneState {

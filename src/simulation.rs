@@ -644,17 +644,24 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             });
             let model = lanes[0].0;
             let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
-            rk4_step_lanes::<T, N, C, M>(model, states, t, h, |j, stage, time, elapsed, position| {
-                let (_, _, gust, rng, field) = &mut lanes[j];
-                let field: &WindFieldSpec = field;
-                let clock = StageClock {
-                    step: clocks[j].0,
-                    stage,
-                    time,
-                    elapsed,
-                };
-                stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
-            })
+            rk4_step_lanes::<T, N, C, M>(
+                model,
+                states,
+                t,
+                h,
+                #[inline(always)]
+                |j, stage, time, elapsed, position| {
+                    let (_, _, gust, rng, field) = &mut lanes[j];
+                    let field: &WindFieldSpec = field;
+                    let clock = StageClock {
+                        step: clocks[j].0,
+                        stage,
+                        time,
+                        elapsed,
+                    };
+                    stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
+                },
+            )
         };
         std::array::from_fn(|j| sims[j].step_end(t[j], next[j]))
     }

@@ -20,10 +20,15 @@ pub fn rk4_step<C: CoefficientModel>(
     h: f64,
     mut wind: impl FnMut(u8, f64, f64, DVec3) -> DVec3,
 ) -> RigidState {
-    rk4_lanes(&LaneState::from(state), h, |stage, c, elapsed, s: &LaneState<f64>| {
-        let time = if stage == 0 { t } else { t + c };
-        model.derivative_lanes(s, wind(stage, time, elapsed, s.position.into()).into())
-    })
+    rk4_lanes(
+        model,
+        &LaneState::from(state),
+        h,
+        |stage, c, elapsed, s: &LaneState<f64>| {
+            let time = if stage == 0 { t } else { t + c };
+            (wind(stage, time, elapsed, s.position.into()).into(), ())
+        },
+    )
     .into()
 }
 
@@ -39,11 +44,16 @@ pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
     h: f64,
     mut stage: impl FnMut(u8, f64, f64, &RigidState) -> (DVec3, ExternalLoad),
 ) -> RigidState {
-    rk4_lanes(&LaneState::from(state), h, |k, c, elapsed, s: &LaneState<f64>| {
-        let time = if k == 0 { t } else { t + c };
-        let (wind, load) = stage(k, time, elapsed, &RigidState::from(*s));
-        model.derivative_lanes_loaded(s, wind.into(), load)
-    })
+    rk4_lanes(
+        model,
+        &LaneState::from(state),
+        h,
+        |k, c, elapsed, s: &LaneState<f64>| {
+            let time = if k == 0 { t } else { t + c };
+            let (wind, load) = stage(k, time, elapsed, &RigidState::from(*s));
+            (wind.into(), load)
+        },
+    )
     .into()
 }
 
@@ -63,18 +73,27 @@ pub(crate) fn rk4_step_lanes<T: Pack<N>, const N: usize, C: CoefficientModel, P:
     h: f64,
     mut wind: impl FnMut(usize, u8, f64, f64, DVec3) -> DVec3,
 ) -> [RigidState; N] {
-    rk4_lanes::<T>(&LaneState::pack(states), h, |stage, c, elapsed, s: &LaneState<T>| {
-        let positions: [DVec3; N] = if P::NEEDED {
-            s.position.unpack()
-        } else {
-            [DVec3::ZERO; N]
-        };
-        let w = V3::pack(std::array::from_fn(|j| {
-            let time = if stage == 0 { t[j] } else { t[j] + c };
-            wind(j, stage, time, elapsed, positions[j])
-        }));
-        model.derivative_lanes(s, w)
-    })
+    // the closure is inlined into the (possibly AVX2-compiled) lane loop, with a plain loop
+    // instead of `array::from_fn`, whose adaptor stayed out of line (measured)
+    rk4_lanes::<T, C, ()>(
+        model,
+        &LaneState::pack(states),
+        h,
+        #[inline(always)]
+        |stage: u8, c: f64, elapsed: f64, s: &LaneState<T>| {
+            let positions: [DVec3; N] = if P::NEEDED {
+                s.position.unpack()
+            } else {
+                [DVec3::ZERO; N]
+            };
+            let mut w = [DVec3::ZERO; N];
+            for j in 0..N {
+                let time = if stage == 0 { t[j] } else { t[j] + c };
+                w[j] = wind(j, stage, time, elapsed, positions[j]);
+            }
+            (V3::pack(w), ())
+        },
+    )
     .unpack()
 }
 
@@ -84,13 +103,40 @@ pub(crate) trait StagePositions {
     const NEEDED: bool;
 }
 
-/// The RK4 step over lanes; `derivative(stage, c, elapsed, stage_state)` gets the stage's
-/// offset c from the step's start (0, h/2, h/2, h) and returns f at the stage state.
+/// A load added to the right-hand side at a stage: `()` for none (the paper's model), an
+/// [`ExternalLoad`] for one flight.
+pub(crate) trait StageLoad<T: Lane> {
+    /// `d` with the load's accelerations added.
+    fn add_to<C: CoefficientModel>(self, model: &FlightModel<C>, d: LaneState<T>) -> LaneState<T>;
+}
+
+impl<T: Lane> StageLoad<T> for () {
+    #[inline(always)]
+    fn add_to<C: CoefficientModel>(self, _model: &FlightModel<C>, d: LaneState<T>) -> LaneState<T> {
+        d
+    }
+}
+
+impl StageLoad<f64> for ExternalLoad {
+    #[inline(always)]
+    fn add_to<C: CoefficientModel>(self, model: &FlightModel<C>, d: LaneState<f64>) -> LaneState<f64> {
+        model.add_load(d, self)
+    }
+}
+
+/// The RK4 step over lanes; `wind(stage, c, elapsed, stage_state)` gets the stage's offset c
+/// from the step's start (0, h/2, h/2, h) and the stage state, and returns the wind and the
+/// stage's extra load.
+///
+/// The derivative is evaluated here, not in the closure: inlined into the AVX2 lane loop
+/// (`target_feature`), a closure that held it would be compiled without AVX2 and call every
+/// vector intrinsic out of line (measured: 10× slower).
 #[inline(always)]
-fn rk4_lanes<T: Lane>(
+fn rk4_lanes<T: Lane, C: CoefficientModel, L: StageLoad<T>>(
+    model: &FlightModel<C>,
     state: &LaneState<T>,
     h: f64,
-    mut derivative: impl FnMut(u8, f64, f64, &LaneState<T>) -> LaneState<T>,
+    mut wind: impl FnMut(u8, f64, f64, &LaneState<T>) -> (V3<T>, L),
 ) -> LaneState<T> {
     let half = 0.5 * h;
     // The four stages in one loop, so the (inlined) derivative appears once in the machine
@@ -98,13 +144,15 @@ fn rk4_lanes<T: Lane>(
     // f(t + c_i, s + c_i k_{i−1}) and adds w_i k_i to the sum; the arithmetic, and its order,
     // are exactly those of the four stages written out (k1 + 2k2 + 2k3 + k4; w = 1 is exact).
     const WEIGHT: [f64; 4] = [1.0, 2.0, 2.0, 1.0];
-    let mut k = derivative(0, 0.0, 0.0, state);
+    let (w, load) = wind(0, 0.0, 0.0, state);
+    let mut k = load.add_to(model, model.derivative_lanes(state, w));
     let mut sum = k;
     for stage in 1..4u8 {
         let c = if stage == 3 { h } else { half };
         let elapsed = if stage == 2 { 0.0 } else { half };
         let s = state.add_scaled(T::splat(c), &k);
-        k = derivative(stage, c, elapsed, &s);
+        let (w, load) = wind(stage, c, elapsed, &s);
+        k = load.add_to(model, model.derivative_lanes(&s, w));
         let w = T::splat(WEIGHT[usize::from(stage)]);
         sum = LaneState {
             position: sum.position + k.position * w,

@@ -268,6 +268,11 @@ impl Building {
         if lo.cmpgt(self.bounds.1).any() || hi.cmplt(self.bounds.0).any() {
             return None;
         }
+        // Inside the box but clear of the solid: the signed distance is 1-Lipschitz, and no
+        // point of the path is farther from p0 than |p1 − p0| + margin (1-norms, upper bounds)
+        if self.signed_distance(seg.p0) > l1(seg.p1 - seg.p0) + margin {
+            return None;
+        }
         let f = |tau: f64| self.signed_distance(seg.position(tau));
         let mut prev = seg.p0;
         if f(0.0) <= 0.0 {

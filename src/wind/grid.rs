@@ -139,7 +139,7 @@ impl Axis {
     }
 
     /// The cell i with a[i] ≤ t < a[i+1], clamped to the grid.
-    #[inline]
+    #[inline(always)]
     fn cell(&self, t: f64) -> usize {
         let n = self.nodes.len();
         let b = ((t - self.nodes[0]) * self.inv_bucket).clamp(0.0, (self.bucket.len() - 1) as f64) as usize;
@@ -155,13 +155,14 @@ impl Axis {
     }
 
     /// Four weights of the cubic Hermite interpolant over the nodes `base .. base + 4`.
-    #[inline]
+    #[inline(always)]
     fn weights(&self, t: f64) -> (usize, [f64; 4]) {
         let i = self.cell(t);
         let tau = (t - self.nodes[i]) * self.inv_width[i];
         let (base, c) = &self.cells[i];
-        let w = c.map(|k| k[0] + tau * (k[1] + tau * (k[2] + tau * k[3])));
-        (*base, w)
+        // written out: `array::map` stayed out of line in the lane loop (measured)
+        let poly = |k: &[f64; 4]| k[0] + tau * (k[1] + tau * (k[2] + tau * k[3]));
+        (*base, [poly(&c[0]), poly(&c[1]), poly(&c[2]), poly(&c[3])])
     }
 }
 
@@ -285,7 +286,7 @@ impl GridData {
     }
 
     /// Σ w_a w_b w_c f over the stencil, for `N` channels.
-    #[inline]
+    #[inline(always)]
     ///
     /// `line(i)` gives the four nodes i … i + 3 of a z-line at once (for the velocity one slice
     /// of the node array: a single bounds check per line, measured 6–8 % faster per flight in
@@ -524,11 +525,16 @@ impl GriddedField {
             return 1.0;
         }
         let ground = self.background.map_or(f64::NEG_INFINITY, |b| b.base_height) - self.placement.origin.y;
-        smoothstep(self.data.inner_distance(p, ground) / blend)
+        let d = self.data.inner_distance(p, ground);
+        // smoothstep is exactly 1 from d = blend on: no division away from the faces
+        if d >= blend {
+            return 1.0;
+        }
+        smoothstep(d / blend)
     }
 
     /// Normalised mean velocity at a global position (time-independent).
-    #[inline]
+    #[inline(always)]
     pub fn velocity(&self, position: DVec3, _time: f64) -> DVec3 {
         let p = self.to_local(position);
         if !self.data.contains(p) {

@@ -196,7 +196,7 @@ impl WindFieldSpec {
 }
 
 impl WindField for WindFieldSpec {
-    #[inline]
+    #[inline(always)]
     fn velocity(&self, position: DVec3, time: f64) -> DVec3 {
         match self {
             Self::Uniform => DVec3::X,

@@ -128,6 +128,34 @@ impl BoundaryLayer {
         }
     }
 
+    /// The same speed ratio with its constants precomputed ([`ProfileRatio`]), for fields
+    /// that evaluate it at every RK4 stage.
+    pub(crate) fn ratio_evaluator(&self) -> ProfileRatio {
+        let (log, c1, c2, inv_z0) = match self.law {
+            ProfileLaw::Power { exponent } => (false, exponent, 1.0 / self.reference_height, 0.0),
+            ProfileLaw::Log {
+                roughness_length,
+                displacement,
+            } => (
+                true,
+                displacement,
+                1.0 / ((self.reference_height - displacement) / roughness_length).ln(),
+                1.0 / roughness_length,
+            ),
+        };
+        let mut r = ProfileRatio {
+            log,
+            c1,
+            c2,
+            inv_z0,
+            base_height: self.base_height,
+            floor_height: self.floor_height,
+            floor_slope: 0.0,
+        };
+        r.floor_slope = r.law_ratio(self.floor_height) / self.floor_height;
+        r
+    }
+
     /// Checks the parameters: z_ref > z_f > 0; α finite and ≥ 0; z₀ > 0, d ≥ 0 and
     /// z_f > d + z₀ (the log law is positive above the floor); base height finite.
     pub fn validate(&self) -> Result<()> {
@@ -181,6 +209,31 @@ impl super::WindField for BoundaryLayer {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_precomputed_ratio_is_the_formula_to_a_few_ulp() {
+        for p in [
+            super::BoundaryLayer::open_country(6.76).unwrap(),
+            super::BoundaryLayer::power_law(0.16, 10.0)
+                .unwrap()
+                .with_floor(2.0)
+                .unwrap(),
+            super::BoundaryLayer::log_law(0.3, 10.0).unwrap(),
+        ] {
+            let r = p.ratio_evaluator();
+            for k in 0..=600 {
+                let y = -1.0 + 0.1 * f64::from(k);
+                let (a, b) = (r.at(y), p.speed_ratio(y));
+                assert!(
+                    (a - b).abs() <= 4.0 * f64::EPSILON * b.abs(),
+                    "{p:?} at {y}: {a} vs {b}"
+                );
+                if y <= 0.0 {
+                    assert_eq!(a, 0.0);
+                }
+            }
+        }
+    }
+
     use super::*;
     use approx::assert_relative_eq;
 
@@ -265,5 +318,46 @@ mod tests {
             name(BoundaryLayer::open_country(10.0).unwrap().with_floor(0.0)),
             "boundary_layer.floor_height"
         );
+    }
+}
+
+/// [`BoundaryLayer::speed_ratio`] with the reciprocals and the log of the reference height
+/// precomputed: one logarithm (or power) and no division per call. Equal to the plain
+/// formula to a few ulp (products by reciprocals instead of quotients).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ProfileRatio {
+    log: bool,
+    /// Power law: α; log law: d, m.
+    c1: f64,
+    /// Power law: 1/z_ref; log law: 1/ln((z_ref − d)/z₀).
+    c2: f64,
+    inv_z0: f64,
+    base_height: f64,
+    floor_height: f64,
+    /// f(z_f)/z_f, 1/m.
+    floor_slope: f64,
+}
+
+impl ProfileRatio {
+    #[inline]
+    fn law_ratio(&self, z: f64) -> f64 {
+        if self.log {
+            ((z - self.c1) * self.inv_z0).ln() * self.c2
+        } else {
+            (z * self.c2).powf(self.c1)
+        }
+    }
+
+    /// f = U(y)/U_ref at global height `y`, m.
+    #[inline]
+    pub(crate) fn at(&self, y: f64) -> f64 {
+        let z = y - self.base_height;
+        if z >= self.floor_height {
+            self.law_ratio(z)
+        } else if z > 0.0 {
+            self.floor_slope * z
+        } else {
+            0.0
+        }
     }
 }

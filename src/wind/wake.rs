@@ -45,7 +45,7 @@
 //! Inside the building's solid the formula is evaluated as outside (the field is not zero
 //! there): flights end at the solid's surface when it is a target, and a solid has no air.
 
-use super::profile::BoundaryLayer;
+use super::profile::{BoundaryLayer, ProfileRatio};
 use crate::elementary::cbrt;
 use crate::error::{finite, finite_vec, positive, Result};
 use crate::targets::Building;
@@ -111,6 +111,14 @@ struct Scales {
     height_match: f64,
     /// 1/R, 1/m.
     inv_r: f64,
+    /// 1/L, 1/m.
+    inv_l: f64,
+    /// 1/x_c = 1/(0.5 R), 1/m.
+    inv_xc: f64,
+    /// 1/(L_C − x_c), 1/m.
+    inv_fall: f64,
+    /// 1/L_R, 1/m.
+    inv_cavity: f64,
 }
 
 impl Scales {
@@ -134,6 +142,10 @@ impl Scales {
             cavity_start: 0.0,
             height_match: (h / (1.2 * r)).powi(3),
             inv_r: 1.0 / r,
+            inv_l: 1.0 / l,
+            inv_xc: 1.0 / (0.5 * r),
+            inv_fall: 1.0 / (0.9 * r - 0.5 * r),
+            inv_cavity: 1.0 / cavity_length,
         };
         s.cavity_start = h + s.roof_zone(l, l);
         s
@@ -146,12 +158,12 @@ impl Scales {
         if x <= 0.0 {
             0.0
         } else if x <= xc {
-            let t = 1.0 - x / xc;
+            let t = 1.0 - x * self.inv_xc;
             hc * (1.0 - t * t)
         } else if lc >= length {
             hc
         } else if x < lc {
-            let t = (x - xc) / (lc - xc);
+            let t = (x - xc) * self.inv_fall;
             hc * (1.0 - t * t)
         } else {
             0.0
@@ -168,6 +180,7 @@ pub struct BuildingWake {
     profile: BoundaryLayer,
     geometry: WakeGeometry,
     scales: Scales,
+    ratio: ProfileRatio,
 }
 
 /// Serialised form of a [`BuildingWake`].
@@ -207,6 +220,7 @@ impl BuildingWake {
             profile,
             geometry,
             scales: Scales::of(&geometry),
+            ratio: profile.ratio_evaluator(),
         })
     }
 
@@ -241,7 +255,7 @@ impl BuildingWake {
         } else if x <= l {
             h + s.roof_zone(x, l)
         } else if x < l + s.cavity_length {
-            let t = (x - l) / s.cavity_length;
+            let t = (x - l) * s.inv_cavity;
             s.cavity_start * (1.0 - t * t).sqrt()
         } else {
             0.0
@@ -278,21 +292,29 @@ impl BuildingWake {
                 du *= 1.0 - (y - ymin) / (ww - ymin);
             }
         }
-        // Δu₀ ((x' − L)⁺/R + 1)^(−2/3), ramped by x'/L over the roof: one division
+        // Δu = Δu₀ ((x' − L)⁺/R + 1)^(−2/3), ramped by x'/L over the roof;
+        // u_c = max(1 − 2 h_w Δu/(h_w + z_c), 0), and above z_c, u = u_c + (1 − u_c)(z − z_c)/(h_w − z_c).
+        // With 1 − u_c = n/d, n = 2 h_w Δu₀ ramp, d = (h_w + z_c) c², the unclamped
+        // u = 1 − n (h_w − z)/(d (h_w − z_c)): one division on every path
         let c = cbrt((x - l).max(0.0) * s.inv_r + 1.0);
-        du = if x < l { du * x / (l * c * c) } else { du / (c * c) };
-        let uc = (1.0 - 2.0 * hw * du / (hw + zc)).max(0.0);
+        let ramp = if x < l { x * s.inv_l } else { 1.0 };
+        let n = 2.0 * hw * du * ramp;
+        let d = (hw + zc) * (c * c);
+        if n >= d {
+            // u_c clamped at 0
+            return if z <= zc { 0.0 } else { (z - zc) / (hw - zc) };
+        }
         if z <= zc {
-            uc
+            1.0 - n / d
         } else {
-            uc + (1.0 - uc) * (z - zc) / (hw - zc)
+            1.0 - n * (hw - z) / (d * (hw - zc))
         }
     }
 
     /// Normalised velocity f(y) · (u/u_a) · (1, 0, 0).
     #[inline]
     pub fn velocity(&self, position: DVec3, _time: f64) -> DVec3 {
-        let f = self.profile.speed_ratio(position.y);
+        let f = self.ratio.at(position.y);
         if f == 0.0 {
             return DVec3::ZERO;
         }
@@ -376,7 +398,12 @@ mod tests {
             DVec3::new(10.0, 40.0, 0.0),
             DVec3::new(20.0, 5.0, 60.0),
         ] {
-            assert_eq!(w.velocity(pos, 0.0), p.velocity(pos, 0.0), "{pos}");
+            // the profile exactly, up to the precomputed reciprocals (a few ulp)
+            let (a, b) = (w.velocity(pos, 0.0), p.velocity(pos, 0.0));
+            assert!(
+                (a - b).length() <= 1e-15 * b.length() && a.y == 0.0 && a.z == 0.0,
+                "{pos}: {a} {b}"
+            );
         }
         // the deficit decays as x^(−2/3): 1 % of the profile far downstream
         let far = w.velocity(DVec3::new(5000.0, 5.0, 0.0), 0.0).x / p.speed_ratio(5.0);
