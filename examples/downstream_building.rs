@@ -12,9 +12,10 @@ mod support;
 use glam::DVec3;
 use std::path::PathBuf;
 use support::{range_of, Args, Chart};
+use windborne::geometry::rotate_y;
 use windborne::montecarlo::MonteCarlo;
 use windborne::risk::TargetHits;
-use windborne::scenario::{kordi_scenario, rotate_y};
+use windborne::scenario::kordi_scenario;
 use windborne::targets::{Building, Face};
 
 const HELP: &str = "downstream_building: hit probability and impact severity on a house downstream

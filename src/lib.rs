@@ -43,6 +43,8 @@ pub mod dynamics;
 mod elementary;
 pub mod environment;
 pub mod error;
+pub(crate) mod events;
+pub mod geometry;
 pub mod gust;
 pub mod impact;
 mod lanes;

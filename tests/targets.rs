@@ -59,7 +59,7 @@ fn oblique_hit_on_a_rotated_building() {
     // Building turned by 30°: its −U wall normal is R_y(a)(−1,0,0); fly along −normal.
     let a = 30f64.to_radians();
     let b = Building::new(DVec3::new(5.0, 0.0, -2.0), 8.0, 12.0, a, 5.0, 6.0).unwrap();
-    let n = windborne::scenario::rotate_y(DVec3::new(-1.0, 0.0, 0.0), a);
+    let n = windborne::geometry::rotate_y(DVec3::new(-1.0, 0.0, 0.0), a);
     let target = DVec3::new(5.0, 2.5, -2.0) + n * 4.0; // centre of the −U wall at 2.5 m
     let start = target + n * 15.0 + DVec3::new(0.0, 0.0, 0.0);
     let imp = coast(start, -n * 20.0, 0.1, &[b], &[]).unwrap();

@@ -2,6 +2,7 @@
 
 use super::Scenario;
 use crate::error::{finite, Error, Result};
+use crate::geometry::rotate_y;
 use crate::gust::{GustSpec, StagePattern, UniformGust};
 use crate::plate::Plate;
 use crate::state::RigidState;
@@ -197,12 +198,6 @@ pub const PAPER_SIMULATED: [WindTunnelTargets; 5] = [
 pub const RELEASE_POINT: DVec3 = DVec3::new(0.60, 7.56, 3.70);
 /// Roof-slope rotation ψ about the body z axis, degrees (≈ 90° − atan(1/3)).
 pub const ROOF_ANGLE_DEG: f64 = 71.6;
-
-/// Rotation R_y(a) of PHYSICS.md §7: x' = x cos a + z sin a, z' = −x sin a + z cos a.
-pub fn rotate_y(v: DVec3, a: f64) -> DVec3 {
-    let (s, c) = a.sin_cos();
-    DVec3::new(v.x * c + v.z * s, v.y, -v.x * s + v.z * c)
-}
 
 /// The panel at rest on the roof for wind direction `direction` (radians):
 /// position R_y(−θ_w)(0.60, 7.56, 3.70), orientation q_y(−θ_w) ⊗ q_z(71.6°) ⊗ q_x(0).

@@ -4,10 +4,13 @@ mod kordi;
 
 pub use kordi::{
     interpolated_row, kordi_cfd_field, kordi_paper_scenario, kordi_placed_grid, kordi_roof_pressure, kordi_scenario,
-    kordi_scenario_with, preset_gust_factors, rotate_y, start_state, wind_tunnel_targets, KordiField, KordiRow,
+    kordi_scenario_with, preset_gust_factors, start_state, wind_tunnel_targets, KordiField, KordiRow,
     WindTunnelTargets, CFD_DIRECTIONS, KORDI_INTERNAL_CP, KORDI_ROWS, MEAN_ROOF_HEIGHT, PAPER_SIMULATED, RELEASE_POINT,
     ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
+
+/// Re-exported from [`crate::geometry`], its home (kept here for existing callers).
+pub use crate::geometry::rotate_y;
 
 use crate::aero::CoefficientModel;
 use crate::environment::{AeroOptions, Environment};

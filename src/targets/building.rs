@@ -1,8 +1,8 @@
 //! A gable-roofed building as a convex solid (PHYSICS.md §7 geometry).
 
 use crate::error::{finite, finite_vec, positive, Error, Result};
-use crate::scenario::rotate_y;
-use crate::stepper::{bisect_root, HermiteSegment};
+use crate::events::{bisect_root, HermiteSegment};
+use crate::geometry::rotate_y;
 use glam::DVec3;
 
 /// A face of a [`Building`]. U is the building's local axis across the ridge (global x before
@@ -257,7 +257,7 @@ impl Building {
     /// Samples τ = k/8; a sample inside brackets the root; between samples, a chord that
     /// crosses the solid (slab clipping) is checked at its mid-crossing point on the curve, so
     /// corner clips are not skipped.
-    pub fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {
+    pub(crate) fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {
         // Prefilter: the path stays within 0.15 h (|v0 − c| + |v1 − c|) of its chord; the
         // 1-norm bounds the Euclidean one from above, so the margin stays safe without roots.
         let chord_v = (seg.p1 - seg.p0) / seg.h;

@@ -1,7 +1,7 @@
 //! Facades: finite vertical rectangles that record every pass of the centroid.
 
 use crate::error::{finite, finite_vec, positive, Result};
-use crate::scenario::rotate_y;
+use crate::geometry::rotate_y;
 use glam::DVec3;
 
 /// A finite rectangle in a vertical plane (a window, a door, a wall panel): bottom edge centred

@@ -31,7 +31,7 @@
 use super::profile::BoundaryLayer;
 use super::{smoothstep, LocalTurbulence};
 use crate::error::{finite, finite_vec, non_negative, GridError, Result};
-use crate::scenario::rotate_y;
+use crate::geometry::rotate_y;
 use glam::DVec3;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
