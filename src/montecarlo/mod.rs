@@ -18,8 +18,13 @@
 //! [`CoefficientModel`] that overrides [`CoefficientModel::coefficients_pair`] or
 //! [`CoefficientModel::as_analytic`] must keep that.
 
+mod builder;
+mod fold;
 mod outcome;
 mod summary;
+
+pub use builder::{Lanes, MonteCarloBuilder};
+use fold::Fold;
 
 pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
 pub use summary::{ChunkSummary, QuantityMoments, QuantityStats, Summary, SummaryStats, Tally};
@@ -35,11 +40,9 @@ use crate::rng::flight_rng;
 use crate::scenario::Scenario;
 use crate::simulation::{FieldMean, LoadedMean, MeanWindOf, Simulation, UniformMean};
 use crate::wind::MeanWind;
-use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
-use std::collections::VecDeque;
+use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::{Arc, Condvar, Mutex};
+use std::sync::{Arc, Mutex};
 
 /// Default reduction chunk, flights.
 pub const DEFAULT_CHUNK_SIZE: u64 = 1024;
@@ -76,53 +79,6 @@ pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
     progress: Option<ProgressFn>,
 }
 
-/// How many flights share one evaluation of the right-hand side, side by side in the lanes
-/// of a SIMD register. Results never depend on it (every lane performs exactly the
-/// operations of the flight flown alone); only the speed does.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[non_exhaustive]
-pub enum Lanes {
-    /// Four where the CPU has AVX2 (detected at run time), two otherwise. The default.
-    #[default]
-    Auto,
-    /// One flight at a time (each flight flown by itself, as [`Simulation`] flies it).
-    One,
-    /// Two flights per SSE2 register (every x86-64 CPU; elsewhere two scalars per lane op).
-    Two,
-    /// Four flights per AVX register; [`MonteCarloBuilder::build`] fails on a CPU without
-    /// AVX2.
-    Four,
-}
-
-impl Lanes {
-    /// Whether this CPU can run four lanes (x86-64 with AVX2).
-    pub fn four_available() -> bool {
-        #[cfg(target_arch = "x86_64")]
-        {
-            std::is_x86_feature_detected!("avx2")
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            false
-        }
-    }
-
-    /// The lane count for this CPU: 1, 2 or 4.
-    fn resolve(self) -> Result<usize> {
-        match self {
-            Lanes::One => Ok(1),
-            Lanes::Two => Ok(2),
-            Lanes::Auto => Ok(if Self::four_available() { 4 } else { 2 }),
-            Lanes::Four if Self::four_available() => Ok(4),
-            Lanes::Four => Err(Error::InvalidParameter {
-                name: "lanes",
-                value: 4.0,
-                reason: "four lanes need a CPU with AVX2, which this one does not have (use Lanes::Auto)",
-            }),
-        }
-    }
-}
-
 impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("MonteCarlo")
@@ -152,142 +108,6 @@ impl<C, W> MonteCarlo<C, W> {
             lane_count: self.lane_count,
             progress: self.progress,
         }
-    }
-}
-
-/// Builder for [`MonteCarlo`].
-pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
-    inner: MonteCarlo<C, W>,
-}
-
-impl MonteCarlo {
-    /// A run of `scenario` with its suggested flight count, seed 0, analytic coefficients and
-    /// the scenario's wind-speed distribution.
-    pub fn builder(scenario: Scenario) -> MonteCarloBuilder {
-        MonteCarloBuilder {
-            inner: MonteCarlo {
-                flights: scenario.flights as u64,
-                wind_speed: scenario.wind_speed,
-                scenario,
-                seed: 0,
-                coefficients: AnalyticPlate::default(),
-                chunk_size: DEFAULT_CHUNK_SIZE,
-                threads: None,
-                lanes: Lanes::Auto,
-                lane_count: 2,
-                progress: None,
-            },
-        }
-    }
-}
-
-impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
-    /// Number of flights (≥ 1).
-    pub fn flights(mut self, n: u64) -> Self {
-        self.inner.flights = n;
-        self
-    }
-    /// Master seed.
-    pub fn seed(mut self, seed: u64) -> Self {
-        self.inner.seed = seed;
-        self
-    }
-    /// RK4 step, s.
-    pub fn time_step(mut self, h: f64) -> Self {
-        self.inner.scenario.time_step = h;
-        self
-    }
-    /// Gust model.
-    pub fn gust(mut self, gust: GustSpec) -> Self {
-        self.inner.scenario.gust = gust;
-        self
-    }
-    /// Recording planes x = X_k, m.
-    pub fn planes(mut self, planes: &[f64]) -> Self {
-        self.inner.scenario.planes = planes.to_vec();
-        self
-    }
-    /// Flight-wind ratio r.
-    pub fn flight_wind_ratio(mut self, r: f64) -> Self {
-        self.inner.scenario.flight_wind_ratio = r;
-        self
-    }
-    /// Reduction chunk size (≥ 1). Part of the reproducibility contract for summaries.
-    pub fn chunk_size(mut self, n: u64) -> Self {
-        self.inner.chunk_size = n;
-        self
-    }
-    /// Runs on a dedicated rayon pool of `n` threads (default: the global pool); `n` = 1 runs
-    /// on the calling thread without a pool (for callers that parallelise themselves).
-    /// Results do not depend on it. Ignored without the `parallel` feature.
-    pub fn threads(mut self, n: usize) -> Self {
-        self.inner.threads = Some(n);
-        self
-    }
-    /// How many flights share one evaluation of the right-hand side (default
-    /// [`Lanes::Auto`]). Results do not depend on it.
-    pub fn lanes(mut self, lanes: Lanes) -> Self {
-        self.inner.lanes = lanes;
-        self
-    }
-    /// Progress callback `f(done, total)`, called each time another 8192 flights of the call
-    /// are folded into its results and once at the end (`done == total`), with `done`
-    /// strictly increasing. It may be called from any thread of the run, but never from two
-    /// at once (the calls are made under the fold's lock, so a slow callback slows the run).
-    pub fn progress(mut self, f: impl Fn(u64, u64) + Send + Sync + 'static) -> Self {
-        self.inner.progress = Some(Arc::new(f));
-        self
-    }
-    /// Coefficient model shared by all flights.
-    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W> {
-        MonteCarloBuilder {
-            inner: self.inner.map_parts(|_, w| (coefficients, w)),
-        }
-    }
-    /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
-    pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2> {
-        MonteCarloBuilder {
-            inner: self.inner.map_parts(|c, _| (c, sampler)),
-        }
-    }
-    /// V_H from any `rand` distribution of f64.
-    pub fn wind_speed_distribution<D>(self, d: D) -> MonteCarloBuilder<C, FromDistribution<D>>
-    where
-        D: rand::distr::Distribution<f64> + Send + Sync,
-    {
-        self.wind_speed_sampler(FromDistribution(d))
-    }
-
-    /// Validates everything and returns the engine.
-    pub fn build(self) -> Result<MonteCarlo<C, W>> {
-        let mut m = self.inner;
-        m.lane_count = m.lanes.resolve()?;
-        if m.flights == 0 {
-            return Err(Error::InvalidParameter {
-                name: "flights",
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        if m.chunk_size == 0 {
-            return Err(Error::InvalidParameter {
-                name: "chunk_size",
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        if m.threads == Some(0) {
-            return Err(Error::InvalidParameter {
-                name: "threads",
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        // the engine's own count replaces the scenario's suggestion, so that is not checked
-        m.scenario.validate_flight_parts()?;
-        m.wind_speed.validate()?;
-        m.simulation()?;
-        Ok(m)
     }
 }
 
@@ -551,69 +371,6 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.fly_range::<F4, 4, T, M>(sims, range, out, make)
     }
 
-    /// Flies `range` in tasks of consecutive flights with `fly`, on every thread of the pool
-    /// (or on the calling thread alone), each thread on its own `N` clones of `proto`.
-    ///
-    /// There is no barrier between tasks: each thread takes the next task from a shared
-    /// counter and hands its records to `fold`, which folds every task as soon as all tasks
-    /// before it are folded (whichever thread completes the sequence does it). A thread does
-    /// not start a task more than [`WINDOW`] tasks ahead of the fold, which bounds memory.
-    /// Which thread flies which task never changes a record, and the fold is in index order,
-    /// so results do not depend on the schedule.
-    fn stream<const N: usize, T: Send + Summarised, K: FnMut(&mut Vec<T>) + Send>(
-        &self,
-        proto: &Simulation<GustSpec, &C>,
-        range: Range<u64>,
-        fold: &Mutex<Fold<'_, '_, C, W, T, K>>,
-        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) + Sync),
-    ) {
-        let workers = self.workers();
-        // one thread: long tasks (a lane that empties refills from the same task)
-        let task = if workers == 1 { BATCH } else { TASK };
-        let tasks = (range.end - range.start).div_ceil(task);
-        let next = AtomicU64::new(0);
-        let room = Condvar::new();
-        let abort = AtomicBool::new(false);
-        let work = || {
-            // a panicking thread wakes the others, which then stop (the pool re-raises it)
-            let _guard = WakeOnPanic(&abort, &room, fold);
-            let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
-            loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                if k >= tasks {
-                    return;
-                }
-                {
-                    let mut f = lock(fold);
-                    while k >= f.next_task + WINDOW && !abort.load(Ordering::Relaxed) {
-                        f = room.wait(f).unwrap_or_else(|e| e.into_inner());
-                    }
-                }
-                if abort.load(Ordering::Relaxed) {
-                    return;
-                }
-                let a = range.start + k * task;
-                let b = (a + task).min(range.end);
-                let mut part = Vec::with_capacity((b - a) as usize);
-                fly(&mut sims, a..b, &mut part);
-                if lock(fold).deposit(k, a, part) {
-                    room.notify_all();
-                }
-            }
-        };
-        #[cfg(feature = "parallel")]
-        if workers > 1 {
-            rayon::scope(|s| {
-                for _ in 1..workers {
-                    s.spawn(|_| work());
-                }
-                work();
-            });
-            return;
-        }
-        work();
-    }
-
     /// Threads that fly: the pool's (inside [`in_pool`](Self::in_pool)), or 1.
     fn workers(&self) -> usize {
         #[cfg(feature = "parallel")]
@@ -708,105 +465,5 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             failures,
             summary,
         })
-    }
-}
-
-/// The in-order fold of [`MonteCarlo::stream`]: tasks arrive in any order and are folded
-/// into the summary, handed to `consume` and counted for progress in index order.
-struct Fold<'m, 's, C, W, T, K> {
-    mc: &'m MonteCarlo<C, W>,
-    total: u64,
-    summary: &'s mut Summary,
-    consume: K,
-    /// Task `next_task + j` in slot j once flown: (its first flight index, its records).
-    pending: VecDeque<Option<(u64, Vec<T>)>>,
-    /// The first task not folded yet.
-    next_task: u64,
-    /// The chunk being folded.
-    current: Option<ChunkSummary>,
-    done: u64,
-    /// Progress is reported when `done` reaches this (every [`BATCH`] flights, and at the end).
-    next_report: u64,
-}
-
-impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K> {
-    fn new(mc: &'m MonteCarlo<C, W>, range: Range<u64>, summary: &'s mut Summary, consume: K) -> Self {
-        Self {
-            mc,
-            total: range.end - range.start,
-            summary,
-            consume,
-            pending: VecDeque::new(),
-            next_task: 0,
-            current: None,
-            done: 0,
-            next_report: BATCH,
-        }
-    }
-
-    /// Stores task `k` (flights from index `first`) and folds every task that is now next
-    /// in order; returns whether any was folded.
-    fn deposit(&mut self, k: u64, first: u64, records: Vec<T>) -> bool {
-        let slot = (k - self.next_task) as usize;
-        if self.pending.len() <= slot {
-            self.pending.resize_with(slot + 1, || None);
-        }
-        self.pending[slot] = Some((first, records));
-        let mut folded = false;
-        while let Some(Some(_)) = self.pending.front() {
-            let (first, mut records) = self.pending.pop_front().flatten().expect("a flown task");
-            self.fold(first, &mut records);
-            self.next_task += 1;
-            folded = true;
-        }
-        folded
-    }
-
-    fn fold(&mut self, first: u64, records: &mut Vec<T>) {
-        let chunk = self.mc.chunk_size;
-        for (k, item) in records.iter().enumerate() {
-            let i = first + k as u64;
-            if self.current.is_some() && i.is_multiple_of(chunk) {
-                self.summary.push_chunk(self.current.take().expect("some"));
-            }
-            item.push_to(self.current.get_or_insert_with(|| ChunkSummary::new(i)));
-        }
-        self.done += records.len() as u64;
-        (self.consume)(records);
-        if self.done >= self.next_report || self.done == self.total {
-            self.next_report = (self.done / BATCH + 1) * BATCH;
-            if let Some(p) = &self.mc.progress {
-                p(self.done, self.total);
-            }
-        }
-    }
-
-    /// Pushes the last chunk.
-    fn finish(mut self) {
-        if let Some(c) = self.current.take() {
-            self.summary.push_chunk(c);
-        }
-    }
-}
-
-/// Locks the fold; a poisoned lock (a panicking thread) still gives the state, which is only
-/// read again to propagate the panic.
-fn lock<X>(m: &Mutex<X>) -> std::sync::MutexGuard<'_, X> {
-    m.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-/// Sets the abort flag and wakes waiting threads when dropped during a panic. The flag is
-/// set under the fold's lock, which a waiting thread holds from its test of the flag until
-/// it waits: set without it, the wake-up could come between the two and be lost.
-struct WakeOnPanic<'a, X>(&'a AtomicBool, &'a Condvar, &'a Mutex<X>);
-
-impl<X> Drop for WakeOnPanic<'_, X> {
-    fn drop(&mut self) {
-        if std::thread::panicking() {
-            let held = lock(self.2);
-            self.0.store(true, Ordering::Relaxed);
-            drop(held);
-            self.1.notify_all();
-        }
     }
 }

@@ -34,6 +34,7 @@
 //! Every field is evaluated per flight, in scalar arithmetic: a flight flown in a Monte Carlo
 //! lane sees exactly the bits it sees flown alone.
 
+mod axis;
 mod grid;
 mod grid_io;
 mod profile;

@@ -1,0 +1,192 @@
+//! [`MonteCarloBuilder`] and the lane-width choice [`Lanes`] (with its CPU detection).
+
+use super::{MonteCarlo, DEFAULT_CHUNK_SIZE};
+use crate::aero::{AnalyticPlate, CoefficientModel};
+use crate::error::{Error, Result};
+use crate::gust::GustSpec;
+use crate::scenario::Scenario;
+use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
+use std::sync::Arc;
+
+/// How many flights share one evaluation of the right-hand side, side by side in the lanes
+/// of a SIMD register. Results never depend on it (every lane performs exactly the
+/// operations of the flight flown alone); only the speed does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Lanes {
+    /// Four where the CPU has AVX2 (detected at run time), two otherwise. The default.
+    #[default]
+    Auto,
+    /// One flight at a time (each flight flown by itself, as [`Simulation`](crate::simulation::Simulation) flies it).
+    One,
+    /// Two flights per SSE2 register (every x86-64 CPU; elsewhere two scalars per lane op).
+    Two,
+    /// Four flights per AVX register; [`MonteCarloBuilder::build`] fails on a CPU without
+    /// AVX2.
+    Four,
+}
+
+impl Lanes {
+    /// Whether this CPU can run four lanes (x86-64 with AVX2).
+    pub fn four_available() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            std::is_x86_feature_detected!("avx2")
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            false
+        }
+    }
+
+    /// The lane count for this CPU: 1, 2 or 4.
+    fn resolve(self) -> Result<usize> {
+        match self {
+            Lanes::One => Ok(1),
+            Lanes::Two => Ok(2),
+            Lanes::Auto => Ok(if Self::four_available() { 4 } else { 2 }),
+            Lanes::Four if Self::four_available() => Ok(4),
+            Lanes::Four => Err(Error::InvalidParameter {
+                name: "lanes",
+                value: 4.0,
+                reason: "four lanes need a CPU with AVX2, which this one does not have (use Lanes::Auto)",
+            }),
+        }
+    }
+}
+
+/// Builder for [`MonteCarlo`].
+pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
+    inner: MonteCarlo<C, W>,
+}
+
+impl MonteCarlo {
+    /// A run of `scenario` with its suggested flight count, seed 0, analytic coefficients and
+    /// the scenario's wind-speed distribution.
+    pub fn builder(scenario: Scenario) -> MonteCarloBuilder {
+        MonteCarloBuilder {
+            inner: MonteCarlo {
+                flights: scenario.flights as u64,
+                wind_speed: scenario.wind_speed,
+                scenario,
+                seed: 0,
+                coefficients: AnalyticPlate::default(),
+                chunk_size: DEFAULT_CHUNK_SIZE,
+                threads: None,
+                lanes: Lanes::Auto,
+                lane_count: 2,
+                progress: None,
+            },
+        }
+    }
+}
+
+impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
+    /// Number of flights (≥ 1).
+    pub fn flights(mut self, n: u64) -> Self {
+        self.inner.flights = n;
+        self
+    }
+    /// Master seed.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.inner.seed = seed;
+        self
+    }
+    /// RK4 step, s.
+    pub fn time_step(mut self, h: f64) -> Self {
+        self.inner.scenario.time_step = h;
+        self
+    }
+    /// Gust model.
+    pub fn gust(mut self, gust: GustSpec) -> Self {
+        self.inner.scenario.gust = gust;
+        self
+    }
+    /// Recording planes x = X_k, m.
+    pub fn planes(mut self, planes: &[f64]) -> Self {
+        self.inner.scenario.planes = planes.to_vec();
+        self
+    }
+    /// Flight-wind ratio r.
+    pub fn flight_wind_ratio(mut self, r: f64) -> Self {
+        self.inner.scenario.flight_wind_ratio = r;
+        self
+    }
+    /// Reduction chunk size (≥ 1). Part of the reproducibility contract for summaries.
+    pub fn chunk_size(mut self, n: u64) -> Self {
+        self.inner.chunk_size = n;
+        self
+    }
+    /// Runs on a dedicated rayon pool of `n` threads (default: the global pool); `n` = 1 runs
+    /// on the calling thread without a pool (for callers that parallelise themselves).
+    /// Results do not depend on it. Ignored without the `parallel` feature.
+    pub fn threads(mut self, n: usize) -> Self {
+        self.inner.threads = Some(n);
+        self
+    }
+    /// How many flights share one evaluation of the right-hand side (default
+    /// [`Lanes::Auto`]). Results do not depend on it.
+    pub fn lanes(mut self, lanes: Lanes) -> Self {
+        self.inner.lanes = lanes;
+        self
+    }
+    /// Progress callback `f(done, total)`, called each time another 8192 flights of the call
+    /// are folded into its results and once at the end (`done == total`), with `done`
+    /// strictly increasing. It may be called from any thread of the run, but never from two
+    /// at once (the calls are made under the fold's lock, so a slow callback slows the run).
+    pub fn progress(mut self, f: impl Fn(u64, u64) + Send + Sync + 'static) -> Self {
+        self.inner.progress = Some(Arc::new(f));
+        self
+    }
+    /// Coefficient model shared by all flights.
+    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W> {
+        MonteCarloBuilder {
+            inner: self.inner.map_parts(|_, w| (coefficients, w)),
+        }
+    }
+    /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
+    pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2> {
+        MonteCarloBuilder {
+            inner: self.inner.map_parts(|c, _| (c, sampler)),
+        }
+    }
+    /// V_H from any `rand` distribution of f64.
+    pub fn wind_speed_distribution<D>(self, d: D) -> MonteCarloBuilder<C, FromDistribution<D>>
+    where
+        D: rand::distr::Distribution<f64> + Send + Sync,
+    {
+        self.wind_speed_sampler(FromDistribution(d))
+    }
+
+    /// Validates everything and returns the engine.
+    pub fn build(self) -> Result<MonteCarlo<C, W>> {
+        let mut m = self.inner;
+        m.lane_count = m.lanes.resolve()?;
+        if m.flights == 0 {
+            return Err(Error::InvalidParameter {
+                name: "flights",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        if m.chunk_size == 0 {
+            return Err(Error::InvalidParameter {
+                name: "chunk_size",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        if m.threads == Some(0) {
+            return Err(Error::InvalidParameter {
+                name: "threads",
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        // the engine's own count replaces the scenario's suggestion, so that is not checked
+        m.scenario.validate_flight_parts()?;
+        m.wind_speed.validate()?;
+        m.simulation()?;
+        Ok(m)
+    }
+}

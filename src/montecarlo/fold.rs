@@ -1,0 +1,177 @@
+//! The in-order fold of the Monte Carlo stream: tasks of flights arrive from any thread in
+//! any order; summaries, consumers and progress see them in index order.
+
+use super::{ChunkSummary, MonteCarlo, Summarised, Summary, BATCH, TASK, WINDOW};
+use crate::aero::CoefficientModel;
+use crate::gust::GustSpec;
+use crate::simulation::Simulation;
+use crate::wind_speed::WindSpeedSampler;
+use std::collections::VecDeque;
+use std::ops::Range;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Condvar, Mutex};
+
+impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
+    /// Flies `range` in tasks of consecutive flights with `fly`, on every thread of the pool
+    /// (or on the calling thread alone), each thread on its own `N` clones of `proto`.
+    ///
+    /// There is no barrier between tasks: each thread takes the next task from a shared
+    /// counter and hands its records to `fold`, which folds every task as soon as all tasks
+    /// before it are folded (whichever thread completes the sequence does it). A thread does
+    /// not start a task more than [`WINDOW`] tasks ahead of the fold, which bounds memory.
+    /// Which thread flies which task never changes a record, and the fold is in index order,
+    /// so results do not depend on the schedule.
+    pub(super) fn stream<const N: usize, T: Send + Summarised, K: FnMut(&mut Vec<T>) + Send>(
+        &self,
+        proto: &Simulation<GustSpec, &C>,
+        range: Range<u64>,
+        fold: &Mutex<Fold<'_, '_, C, W, T, K>>,
+        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) + Sync),
+    ) {
+        let workers = self.workers();
+        // one thread: long tasks (a lane that empties refills from the same task)
+        let task = if workers == 1 { BATCH } else { TASK };
+        let tasks = (range.end - range.start).div_ceil(task);
+        let next = AtomicU64::new(0);
+        let room = Condvar::new();
+        let abort = AtomicBool::new(false);
+        let work = || {
+            // a panicking thread wakes the others, which then stop (the pool re-raises it)
+            let _guard = WakeOnPanic(&abort, &room, fold);
+            let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
+            loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= tasks {
+                    return;
+                }
+                {
+                    let mut f = lock(fold);
+                    while k >= f.next_task + WINDOW && !abort.load(Ordering::Relaxed) {
+                        f = room.wait(f).unwrap_or_else(|e| e.into_inner());
+                    }
+                }
+                if abort.load(Ordering::Relaxed) {
+                    return;
+                }
+                let a = range.start + k * task;
+                let b = (a + task).min(range.end);
+                let mut part = Vec::with_capacity((b - a) as usize);
+                fly(&mut sims, a..b, &mut part);
+                if lock(fold).deposit(k, a, part) {
+                    room.notify_all();
+                }
+            }
+        };
+        #[cfg(feature = "parallel")]
+        if workers > 1 {
+            rayon::scope(|s| {
+                for _ in 1..workers {
+                    s.spawn(|_| work());
+                }
+                work();
+            });
+            return;
+        }
+        work();
+    }
+}
+
+/// The in-order fold of [`MonteCarlo::stream`]: tasks arrive in any order and are folded
+/// into the summary, handed to `consume` and counted for progress in index order.
+pub(super) struct Fold<'m, 's, C, W, T, K> {
+    mc: &'m MonteCarlo<C, W>,
+    total: u64,
+    summary: &'s mut Summary,
+    consume: K,
+    /// Task `next_task + j` in slot j once flown: (its first flight index, its records).
+    pending: VecDeque<Option<(u64, Vec<T>)>>,
+    /// The first task not folded yet.
+    next_task: u64,
+    /// The chunk being folded.
+    current: Option<ChunkSummary>,
+    done: u64,
+    /// Progress is reported when `done` reaches this (every [`BATCH`] flights, and at the end).
+    next_report: u64,
+}
+
+impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K> {
+    pub(super) fn new(mc: &'m MonteCarlo<C, W>, range: Range<u64>, summary: &'s mut Summary, consume: K) -> Self {
+        Self {
+            mc,
+            total: range.end - range.start,
+            summary,
+            consume,
+            pending: VecDeque::new(),
+            next_task: 0,
+            current: None,
+            done: 0,
+            next_report: BATCH,
+        }
+    }
+
+    /// Stores task `k` (flights from index `first`) and folds every task that is now next
+    /// in order; returns whether any was folded.
+    fn deposit(&mut self, k: u64, first: u64, records: Vec<T>) -> bool {
+        let slot = (k - self.next_task) as usize;
+        if self.pending.len() <= slot {
+            self.pending.resize_with(slot + 1, || None);
+        }
+        self.pending[slot] = Some((first, records));
+        let mut folded = false;
+        while let Some(Some(_)) = self.pending.front() {
+            let (first, mut records) = self.pending.pop_front().flatten().expect("a flown task");
+            self.fold(first, &mut records);
+            self.next_task += 1;
+            folded = true;
+        }
+        folded
+    }
+
+    fn fold(&mut self, first: u64, records: &mut Vec<T>) {
+        let chunk = self.mc.chunk_size;
+        for (k, item) in records.iter().enumerate() {
+            let i = first + k as u64;
+            if self.current.is_some() && i.is_multiple_of(chunk) {
+                self.summary.push_chunk(self.current.take().expect("some"));
+            }
+            item.push_to(self.current.get_or_insert_with(|| ChunkSummary::new(i)));
+        }
+        self.done += records.len() as u64;
+        (self.consume)(records);
+        if self.done >= self.next_report || self.done == self.total {
+            self.next_report = (self.done / BATCH + 1) * BATCH;
+            if let Some(p) = &self.mc.progress {
+                p(self.done, self.total);
+            }
+        }
+    }
+
+    /// Pushes the last chunk.
+    pub(super) fn finish(mut self) {
+        if let Some(c) = self.current.take() {
+            self.summary.push_chunk(c);
+        }
+    }
+}
+
+/// Locks the fold; a poisoned lock (a panicking thread) still gives the state, which is only
+/// read again to propagate the panic.
+fn lock<X>(m: &Mutex<X>) -> std::sync::MutexGuard<'_, X> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Sets the abort flag and wakes waiting threads when dropped during a panic. The flag is
+/// set under the fold's lock, which a waiting thread holds from its test of the flag until
+/// it waits: set without it, the wake-up could come between the two and be lost.
+struct WakeOnPanic<'a, X>(&'a AtomicBool, &'a Condvar, &'a Mutex<X>);
+
+impl<X> Drop for WakeOnPanic<'_, X> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            let held = lock(self.2);
+            self.0.store(true, Ordering::Relaxed);
+            drop(held);
+            self.1.notify_all();
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! The wind at an RK4 stage, with the kind of mean field as a type (one monomorphised step
+//! per kind).
+
+use crate::gust::{FlowPoint, GustModel, StageClock};
+use crate::rng::FlightRng;
+use crate::stepper::StagePositions;
+use crate::wind::{MeanWind, WindField, WindFieldSpec};
+use glam::DVec3;
+
+/// How a step evaluates the normalised mean wind: a type, so that each kind of field gets its
+/// own monomorphised step (the uniform field never needs the stage position).
+pub(crate) trait MeanWindOf: StagePositions {
+    /// True for flights with an [`ExternalLoad`] model ([`SurfacePressureLoad`]): stepped one
+    /// at a time by [`rk4_step_loaded`].
+    const LOADED: bool = false;
+    /// u(x, t) of `field`.
+    fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3;
+}
+
+/// The uniform field: u = (1, 0, 0) whatever the position (only for [`WindFieldSpec::Uniform`]).
+pub(crate) struct UniformMean;
+
+impl StagePositions for UniformMean {
+    const NEEDED: bool = false;
+}
+
+impl MeanWindOf for UniformMean {
+    #[inline(always)]
+    fn mean(_field: &WindFieldSpec, _position: DVec3, _time: f64) -> DVec3 {
+        DVec3::X
+    }
+}
+
+/// Any field, asked at the stage position.
+pub(crate) struct FieldMean;
+
+impl StagePositions for FieldMean {
+    const NEEDED: bool = true;
+}
+
+impl MeanWindOf for FieldMean {
+    #[inline(always)]
+    fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
+        field.velocity(position, time)
+    }
+}
+
+/// Any field, with the surface-pressure load: one flight at a time.
+pub(crate) struct LoadedMean;
+
+impl StagePositions for LoadedMean {
+    const NEEDED: bool = true;
+}
+
+impl MeanWindOf for LoadedMean {
+    const LOADED: bool = true;
+    #[inline(always)]
+    fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
+        field.velocity(position, time)
+    }
+}
+
+/// The wind at one RK4 stage: the gust model's δ on the mean field of `M`, scaled by
+/// `wind`. A field with a place to give tells the gust model where the stage is
+/// ([`GustModel::gust_in`]); the uniform field calls the plain [`GustModel::gust`], as the
+/// paper's step always did. One place for the single-flight and the lane step.
+#[inline(always)]
+pub(super) fn stage_wind<M: MeanWindOf, G: GustModel>(
+    gust: &mut G,
+    rng: &mut FlightRng,
+    wind: MeanWind,
+    field: &WindFieldSpec,
+    clock: StageClock,
+    position: DVec3,
+) -> DVec3 {
+    let g = if M::NEEDED {
+        let at = FlowPoint {
+            position,
+            field,
+            reference_speed: wind.u_x(),
+        };
+        gust.gust_in(clock, at, rng)
+    } else {
+        gust.gust(clock, rng)
+    };
+    wind.at(M::mean(field, position, clock.time), g)
+}

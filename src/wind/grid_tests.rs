@@ -1,0 +1,213 @@
+//! Gridded fields against analytic fields: interpolation error and order, placement, blend,
+//! turbulence, errors.
+use super::*;
+use crate::error::Error;
+use approx::assert_relative_eq;
+
+/// An analytic field sampled on a non-uniform grid of about `n` nodes per axis.
+pub(crate) fn analytic(n: usize, f: impl Fn(DVec3) -> DVec3) -> GriddedField {
+    // stretched axes: x ∈ [0, 10], y ∈ [0, 5], z ∈ [−4, 4]
+    let axis = |lo: f64, hi: f64| -> Vec<f64> {
+        (0..n)
+            .map(|i| {
+                let s = i as f64 / (n - 1) as f64;
+                lo + (hi - lo) * (s + 0.15 * (std::f64::consts::PI * s).sin() * s)
+            })
+            .collect()
+    };
+    let (x, y, z) = (axis(0.0, 10.0), axis(0.0, 5.0), axis(-4.0, 4.0));
+    let mut v = Vec::new();
+    for &xi in &x {
+        for &yj in &y {
+            for &zk in &z {
+                v.push(f(DVec3::new(xi, yj, zk)).to_array());
+            }
+        }
+    }
+    GriddedField::new(x, y, z, v, None, None).unwrap()
+}
+
+pub(crate) fn smooth(p: DVec3) -> DVec3 {
+    DVec3::new(
+        1.0 + 0.3 * (0.4 * p.x).sin() * (0.5 * p.y).cos() + 0.1 * p.z,
+        0.2 * (0.3 * p.x + 0.2 * p.z).cos() * p.y / 5.0,
+        0.1 * (0.6 * p.z).sin() * (-0.1 * p.x).exp(),
+    )
+}
+
+#[test]
+fn reproduces_a_quadratic_exactly() {
+    let q = |p: DVec3| DVec3::new(1.0 + p.x * p.x - 0.5 * p.y * p.z, p.x * p.y, 0.3 * p.z * p.z - p.y);
+    let g = analytic(7, q);
+    for k in 0..200 {
+        let p = DVec3::new(0.049 * k as f64, 0.024 * k as f64, -4.0 + 0.039 * k as f64);
+        let (a, b) = (g.velocity(p, 0.0), q(p));
+        assert!((a - b).length() < 1e-12, "{p}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn interpolation_error_is_third_order() {
+    let err = |n: usize| {
+        let g = analytic(n, smooth);
+        let mut m: f64 = 0.0;
+        for k in 0..4000 {
+            let s = k as f64 / 4000.0;
+            let p = DVec3::new(
+                1.0 + 8.0 * s,
+                0.5 + 4.0 * ((7.0 * s) % 1.0),
+                -3.5 + 7.0 * ((13.0 * s) % 1.0),
+            );
+            m = m.max((g.velocity(p, 0.0) - smooth(p)).length());
+        }
+        m
+    };
+    let (e1, e2, e3) = (err(11), err(21), err(41));
+    let (o1, o2) = ((e1 / e2).log2(), (e2 / e3).log2());
+    eprintln!("max errors {e1:.3e} {e2:.3e} {e3:.3e}, orders {o1:.2} {o2:.2}");
+    assert!(o1 > 2.6 && o2 > 2.7, "orders {o1} {o2}");
+    assert!(e3 < 2e-5);
+}
+
+#[test]
+fn gradient_is_continuous_across_cells() {
+    let g = analytic(9, smooth);
+    let (x, _, _) = g.axes();
+    let node = x[4];
+    let at = |t: f64| g.velocity(DVec3::new(t, 2.1, 0.7), 0.0).x;
+    let d = 1e-6;
+    let left = (at(node) - at(node - d)) / d;
+    let right = (at(node + d) - at(node)) / d;
+    assert!((left - right).abs() < 1e-4, "{left} vs {right}");
+}
+
+#[test]
+fn placement_turns_the_field_with_the_building() {
+    let g = analytic(8, smooth);
+    let a = 0.4;
+    let origin = DVec3::new(3.0, 0.0, -2.0);
+    let placed = g
+        .clone()
+        .placed(GridPlacement {
+            origin,
+            heading: a,
+            blend: 0.0,
+        })
+        .unwrap();
+    let local = DVec3::new(4.2, 1.3, 0.9);
+    let global = origin + rotate_y(local, a);
+    let v = placed.velocity(global, 0.0);
+    assert!((v - rotate_y(g.velocity(local, 0.0), a)).length() < 1e-13);
+    // outside: uniform background
+    assert_eq!(placed.velocity(DVec3::new(-50.0, 1.0, 0.0), 0.0), DVec3::X);
+}
+
+#[test]
+fn blend_is_continuous_at_the_faces() {
+    let g = analytic(8, |_| DVec3::new(0.5, 0.1, 0.0))
+        .placed(GridPlacement {
+            blend: 1.0,
+            ..Default::default()
+        })
+        .unwrap();
+    // across the x = 10 face the field goes from the grid (0.5) to uniform (1) smoothly
+    let at = |x: f64| g.velocity(DVec3::new(x, 2.0, 0.0), 0.0);
+    assert!((at(10.0) - DVec3::X).length() < 1e-12);
+    assert!((at(10.0 + 1e-9) - at(10.0 - 1e-9)).length() < 1e-8);
+    assert!((at(8.5) - DVec3::new(0.5, 0.1, 0.0)).length() < 1e-12);
+    // no blending at the ground face (y = 0 with a background at ground 0)
+    let bg = BoundaryLayer::open_country(6.76).unwrap();
+    let h = g.clone().with_background(Some(bg)).unwrap();
+    assert!((h.velocity(DVec3::new(5.0, 0.01, 0.0), 0.0) - DVec3::new(0.5, 0.1, 0.0)).length() < 1e-12);
+}
+
+#[test]
+fn bad_grids_are_typed_errors() {
+    let ax = || vec![0.0, 1.0, 2.0, 3.0];
+    let v = || vec![[1.0, 0.0, 0.0]; 64];
+    let err = |r: Result<GriddedField>| match r {
+        Err(Error::Grid(e)) => e,
+        other => panic!("{other:?}"),
+    };
+    assert!(matches!(
+        err(GriddedField::new(
+            vec![0.0, 1.0, 2.0],
+            ax(),
+            ax(),
+            vec![[1.0, 0.0, 0.0]; 48],
+            None,
+            None
+        )),
+        GridError::TooFewNodes { axis: "x", count: 3 }
+    ));
+    assert!(matches!(
+        err(GriddedField::new(ax(), vec![0.0, 2.0, 1.0, 3.0], ax(), v(), None, None)),
+        GridError::NonMonotone {
+            axis: "y",
+            index: 2,
+            ..
+        }
+    ));
+    assert!(matches!(
+        err(GriddedField::new(
+            ax(),
+            ax(),
+            ax(),
+            vec![[1.0, 0.0, 0.0]; 63],
+            None,
+            None
+        )),
+        GridError::Size {
+            what: "velocity",
+            found: 63,
+            expected: 64
+        }
+    ));
+    let mut bad = v();
+    bad[17] = [1.0, f64::NAN, 0.0];
+    match err(GriddedField::new(ax(), ax(), ax(), bad, None, None)) {
+        GridError::NonFinite {
+            column: "v", x, y, z, ..
+        } => assert_eq!((x, y, z), (1.0, 0.0, 1.0)),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        err(GriddedField::new(ax(), ax(), ax(), v(), None, Some(vec![0.0; 64]))),
+        GridError::Malformed { .. }
+    ));
+    let g = GriddedField::new(ax(), ax(), ax(), v(), None, None).unwrap();
+    assert!(matches!(
+        g.placed(GridPlacement {
+            blend: -1.0,
+            ..Default::default()
+        }),
+        Err(Error::InvalidParameter {
+            name: "grid.placement.blend",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn turbulence_is_interpolated() {
+    let (x, y, z) = (
+        vec![0.0, 1.0, 2.0, 3.0],
+        vec![0.0, 1.0, 2.0, 4.0],
+        vec![0.0, 1.0, 2.0, 3.0],
+    );
+    let mut k = Vec::new();
+    let mut e = Vec::new();
+    for &xi in &x {
+        for &yj in &y {
+            for _ in &z {
+                k.push(0.01 + 0.002 * xi + 0.001 * yj);
+                e.push(0.05 * yj);
+            }
+        }
+    }
+    let g = GriddedField::new(x, y, z, vec![[1.0, 0.0, 0.0]; 64], Some(k), Some(e)).unwrap();
+    let t = g.turbulence(DVec3::new(1.5, 2.5, 1.0)).unwrap();
+    assert_relative_eq!(t.k, 0.01 + 0.003 + 0.0025, max_relative = 1e-12);
+    assert_relative_eq!(t.epsilon.unwrap(), 0.125, max_relative = 1e-12);
+    assert!(g.turbulence(DVec3::new(-1.0, 1.0, 1.0)).is_none());
+}
