@@ -1,7 +1,7 @@
 //! The state derivative of PHYSICS.md §2: Newton–Euler with quaternion kinematics.
 
 use crate::aero::loads::{body_loads_scaled, LaneLoads};
-use crate::aero::{BodyLoads, CoefficientModel};
+use crate::aero::{BodyLoads, CoefficientModel, FlightLane};
 use crate::environment::{AeroOptions, Environment};
 use crate::lanes::{Lane, LaneState, Q4, V3};
 use crate::plate::Plate;
@@ -114,7 +114,7 @@ impl<C: CoefficientModel> FlightModel<C> {
 
     /// The loads at `state`, with 1/|q|² and |q|² X_p (global) from the same rotation.
     #[inline(always)]
-    fn loads_and_frame<T: Lane>(&self, state: &LaneState<T>, wind: V3<T>) -> (LaneLoads<T>, T, V3<T>) {
+    fn loads_and_frame<T: FlightLane>(&self, state: &LaneState<T>, wind: V3<T>) -> (LaneLoads<T>, T, V3<T>) {
         let (u_scaled, n2, normal_scaled) = to_body_frame(state.orientation, state.velocity - wind);
         let (loads, inv_n2) = body_loads_scaled(
             &self.plate,
@@ -157,7 +157,7 @@ impl<C: CoefficientModel> FlightModel<C> {
 
     /// [`derivative`](Self::derivative) over lanes (one flight or two side by side).
     #[inline(always)]
-    pub(crate) fn derivative_lanes<T: Lane>(&self, state: &LaneState<T>, wind: V3<T>) -> LaneState<T> {
+    pub(crate) fn derivative_lanes<T: FlightLane>(&self, state: &LaneState<T>, wind: V3<T>) -> LaneState<T> {
         let w = state.angular_velocity;
         let zero = T::splat(0.0);
         let (loads, inv_n2, normal_scaled) = self.loads_and_frame(state, wind);

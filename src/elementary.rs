@@ -12,6 +12,7 @@
 //! (mpmath), the exp table from 200-bit arithmetic; the tests compare every function with
 //! libm, not with itself.
 
+use crate::lanes::{Lane, Pack};
 use std::f64::consts::FRAC_PI_4;
 
 /// tan(π/8) = √2 − 1, the sector boundary of the argument reduction.
@@ -52,14 +53,12 @@ pub(crate) fn atan2_first_quadrant(a: f64, b: f64) -> f64 {
     } else {
         (a - b, a + b, FRAC_PI_4)
     };
-    crate::lanes::atan_reduced(num / den, base)
+    atan_reduced(num / den, base)
 }
 
 /// 1.5 · 2^52: adding it rounds a number of magnitude below 2^51 to an integer, held in the
 /// low mantissa bits of the sum.
 pub(crate) const EXP_SHIFT: f64 = 6_755_399_441_055_744.0;
-/// log₂ of the table size: e^x = 2^(m/128) e^r.
-pub(crate) const EXP_TABLE_BITS: u32 = 7;
 /// 128/ln 2, rounded.
 pub(crate) const EXP_N_OVER_LN2: f64 = f64::from_bits(0x4067_1547_652B_82FE);
 /// ln2/128 in two parts: the high part has 36 significant bits, so m · LN2_N_HI is exact
@@ -69,142 +68,6 @@ pub(crate) const LN2_N_LO: f64 = f64::from_bits(0x3D0C_F79A_BC9E_3B3A);
 /// 1/3!, 1/4!, 1/5!: with 1/2 the Taylor coefficients of e^r − 1 − r. On |r| ≤ ln2/256 the
 /// first omitted term, r⁶/6!, is below 6e-19.
 pub(crate) const EXP_TAYLOR: [f64; 3] = [1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0];
-
-/// Row j is (h_j, t_j) with h_j = 2^(j/128) rounded to double and t_j = (2^(j/128) − h_j)/h_j
-/// rounded, so that h_j (1 + t_j) = 2^(j/128) to about 2^-106 relative. Computed once in
-/// 200-bit arithmetic (mpmath, `tools/exp_table.py`); the tests check every row against
-/// `f64::exp2` and the rows against each other (2^(j/128) · 2^(1/128) = 2^((j+1)/128) in
-/// double-double arithmetic).
-pub(crate) static EXP_TABLE: [[f64; 2]; 128] = [
-    [f64::from_bits(0x3FF0000000000000), f64::from_bits(0x0000000000000000)],
-    [f64::from_bits(0x3FF0163DA9FB3335), f64::from_bits(0x3C9B3B4F1A88BF6E)],
-    [f64::from_bits(0x3FF02C9A3E778061), f64::from_bits(0xBC7160139CD8DC5D)],
-    [f64::from_bits(0x3FF04315E86E7F85), f64::from_bits(0xBC905E7A108766D1)],
-    [f64::from_bits(0x3FF059B0D3158574), f64::from_bits(0x3C8CD2523567F613)],
-    [f64::from_bits(0x3FF0706B29DDF6DE), f64::from_bits(0xBC8BCE8023F98EFA)],
-    [f64::from_bits(0x3FF0874518759BC8), f64::from_bits(0x3C60F74E61E6C861)],
-    [f64::from_bits(0x3FF09E3ECAC6F383), f64::from_bits(0x3C90A3E45B33D399)],
-    [f64::from_bits(0x3FF0B5586CF9890F), f64::from_bits(0x3C979AA65D837B6D)],
-    [f64::from_bits(0x3FF0CC922B7247F7), f64::from_bits(0x3C8EB51A92FDEFFC)],
-    [f64::from_bits(0x3FF0E3EC32D3D1A2), f64::from_bits(0x3C3EBE3D702F9CD1)],
-    [f64::from_bits(0x3FF0FB66AFFED31B), f64::from_bits(0xBC6A033489906E0B)],
-    [f64::from_bits(0x3FF11301D0125B51), f64::from_bits(0xBC9556522A2FBD0E)],
-    [f64::from_bits(0x3FF12ABDC06C31CC), f64::from_bits(0xBC5080EF8C4EEA55)],
-    [f64::from_bits(0x3FF1429AAEA92DE0), f64::from_bits(0xBC91C923B9D5F416)],
-    [f64::from_bits(0x3FF15A98C8A58E51), f64::from_bits(0x3C80D3E3E95C55AF)],
-    [f64::from_bits(0x3FF172B83C7D517B), f64::from_bits(0xBC801B15EAA59348)],
-    [f64::from_bits(0x3FF18AF9388C8DEA), f64::from_bits(0xBC8F1FF055DE323D)],
-    [f64::from_bits(0x3FF1A35BEB6FCB75), f64::from_bits(0x3C8B898C3F1353BF)],
-    [f64::from_bits(0x3FF1BBE084045CD4), f64::from_bits(0xBC96D99C7611EB26)],
-    [f64::from_bits(0x3FF1D4873168B9AA), f64::from_bits(0x3C9AECF73E3A2F60)],
-    [f64::from_bits(0x3FF1ED5022FCD91D), f64::from_bits(0xBC8FE782CB86389D)],
-    [f64::from_bits(0x3FF2063B88628CD6), f64::from_bits(0x3C8A6F4144A6C38D)],
-    [f64::from_bits(0x3FF21F49917DDC96), f64::from_bits(0x3C807A05B0E4047D)],
-    [f64::from_bits(0x3FF2387A6E756238), f64::from_bits(0x3C968EFDE3A8A894)],
-    [f64::from_bits(0x3FF251CE4FB2A63F), f64::from_bits(0x3C875E18F274487D)],
-    [f64::from_bits(0x3FF26B4565E27CDD), f64::from_bits(0x3C80472B981FE7F2)],
-    [f64::from_bits(0x3FF284DFE1F56381), f64::from_bits(0xBC96B87B3F71085E)],
-    [f64::from_bits(0x3FF29E9DF51FDEE1), f64::from_bits(0x3C82F7E16D09AB31)],
-    [f64::from_bits(0x3FF2B87FD0DAD990), f64::from_bits(0xBC3D219B1A6FBFFA)],
-    [f64::from_bits(0x3FF2D285A6E4030B), f64::from_bits(0x3C8B3782720C0AB4)],
-    [f64::from_bits(0x3FF2ECAFA93E2F56), f64::from_bits(0x3C6E149289CECB8F)],
-    [f64::from_bits(0x3FF306FE0A31B715), f64::from_bits(0x3C834D754DB0ABB6)],
-    [f64::from_bits(0x3FF32170FC4CD831), f64::from_bits(0x3C864201E2AC744C)],
-    [f64::from_bits(0x3FF33C08B26416FF), f64::from_bits(0x3C8FDD395DD3F84A)],
-    [f64::from_bits(0x3FF356C55F929FF1), f64::from_bits(0xBC86A3803B8E5B04)],
-    [f64::from_bits(0x3FF371A7373AA9CB), f64::from_bits(0xBC924AEDCC4B5068)],
-    [f64::from_bits(0x3FF38CAE6D05D866), f64::from_bits(0xBC9907F81B512D8E)],
-    [f64::from_bits(0x3FF3A7DB34E59FF7), f64::from_bits(0xBC71D1E83E9436D2)],
-    [f64::from_bits(0x3FF3C32DC313A8E5), f64::from_bits(0xBC991919B3CE1B15)],
-    [f64::from_bits(0x3FF3DEA64C123422), f64::from_bits(0x3C859F48A72A4C6D)],
-    [f64::from_bits(0x3FF3FA4504AC801C), f64::from_bits(0xBC9312607A28698A)],
-    [f64::from_bits(0x3FF4160A21F72E2A), f64::from_bits(0xBC58A78F4817895B)],
-    [f64::from_bits(0x3FF431F5D950A897), f64::from_bits(0xBC7C2C9B67499A1B)],
-    [f64::from_bits(0x3FF44E086061892D), f64::from_bits(0x3C4363ED60C2AC11)],
-    [f64::from_bits(0x3FF46A41ED1D0057), f64::from_bits(0x3C9666093B0664EF)],
-    [f64::from_bits(0x3FF486A2B5C13CD0), f64::from_bits(0x3C6ECCE1DAA10379)],
-    [f64::from_bits(0x3FF4A32AF0D7D3DE), f64::from_bits(0x3C93FF8E3F0F1230)],
-    [f64::from_bits(0x3FF4BFDAD5362A27), f64::from_bits(0x3C7690CEBB7AAFB0)],
-    [f64::from_bits(0x3FF4DCB299FDDD0D), f64::from_bits(0x3C931DBDEB54E077)],
-    [f64::from_bits(0x3FF4F9B2769D2CA7), f64::from_bits(0xBC8F94340071A38E)],
-    [f64::from_bits(0x3FF516DAA2CF6642), f64::from_bits(0xBC87DECCDC93A349)],
-    [f64::from_bits(0x3FF5342B569D4F82), f64::from_bits(0xBC78DEC6BD0F385F)],
-    [f64::from_bits(0x3FF551A4CA5D920F), f64::from_bits(0xBC861246EC7B5CF6)],
-    [f64::from_bits(0x3FF56F4736B527DA), f64::from_bits(0x3C93350518FDD78E)],
-    [f64::from_bits(0x3FF58D12D497C7FD), f64::from_bits(0x3C7B98B72F8A9B05)],
-    [f64::from_bits(0x3FF5AB07DD485429), f64::from_bits(0x3C9063E1E21C5409)],
-    [f64::from_bits(0x3FF5C9268A5946B7), f64::from_bits(0x3C34C7855019C6EA)],
-    [f64::from_bits(0x3FF5E76F15AD2148), f64::from_bits(0x3C9432E62B64C035)],
-    [f64::from_bits(0x3FF605E1B976DC09), f64::from_bits(0xBC8CE44A6199769F)],
-    [f64::from_bits(0x3FF6247EB03A5585), f64::from_bits(0xBC8C33C53BEF4DA8)],
-    [f64::from_bits(0x3FF6434634CCC320), f64::from_bits(0xBC845378892BE9AE)],
-    [f64::from_bits(0x3FF6623882552225), f64::from_bits(0xBC93CEDD78565858)],
-    [f64::from_bits(0x3FF68155D44CA973), f64::from_bits(0x3C5710AA807E1964)],
-    [f64::from_bits(0x3FF6A09E667F3BCD), f64::from_bits(0xBC93B3EFBF5E2228)],
-    [f64::from_bits(0x3FF6C012750BDABF), f64::from_bits(0xBC6A12AD8734B982)],
-    [f64::from_bits(0x3FF6DFB23C651A2F), f64::from_bits(0xBC6367EFB86DA9EE)],
-    [f64::from_bits(0x3FF6FF7DF9519484), f64::from_bits(0xBC80DC3D54E08851)],
-    [f64::from_bits(0x3FF71F75E8EC5F74), f64::from_bits(0xBC781F647E5A3ECF)],
-    [f64::from_bits(0x3FF73F9A48A58174), f64::from_bits(0xBC86EE4AC08B7DB0)],
-    [f64::from_bits(0x3FF75FEB564267C9), f64::from_bits(0xBC8619321E55E68A)],
-    [f64::from_bits(0x3FF780694FDE5D3F), f64::from_bits(0x3C909CCB5E09D4D3)],
-    [f64::from_bits(0x3FF7A11473EB0187), f64::from_bits(0xBC7B32DCB94DA51D)],
-    [f64::from_bits(0x3FF7C1ED0130C132), f64::from_bits(0x3C94ECFD5467C06B)],
-    [f64::from_bits(0x3FF7E2F336CF4E62), f64::from_bits(0x3C65EBE1ABD66C55)],
-    [f64::from_bits(0x3FF80427543E1A12), f64::from_bits(0xBC88A1C52FB3CF42)],
-    [f64::from_bits(0x3FF82589994CCE13), f64::from_bits(0xBC9369B6F13B3734)],
-    [f64::from_bits(0x3FF8471A4623C7AD), f64::from_bits(0xBC805E843A19FF1E)],
-    [f64::from_bits(0x3FF868D99B4492ED), f64::from_bits(0xBC94D450D872576E)],
-    [f64::from_bits(0x3FF88AC7D98A6699), f64::from_bits(0x3C90AD675B0E8A00)],
-    [f64::from_bits(0x3FF8ACE5422AA0DB), f64::from_bits(0x3C8DB72FC1F0EAB4)],
-    [f64::from_bits(0x3FF8CF3216B5448C), f64::from_bits(0xBC65B6609CC5E7FF)],
-    [f64::from_bits(0x3FF8F1AE99157736), f64::from_bits(0x3C7BF68359F35F44)],
-    [f64::from_bits(0x3FF9145B0B91FFC6), f64::from_bits(0xBC93091FA71E3D83)],
-    [f64::from_bits(0x3FF93737B0CDC5E5), f64::from_bits(0xBC5DA9B88B6C1E29)],
-    [f64::from_bits(0x3FF95A44CBC8520F), f64::from_bits(0xBC6C23F97C90B959)],
-    [f64::from_bits(0x3FF97D829FDE4E50), f64::from_bits(0xBC92434322F4F9AA)],
-    [f64::from_bits(0x3FF9A0F170CA07BA), f64::from_bits(0xBC85CA6CD7668E4B)],
-    [f64::from_bits(0x3FF9C49182A3F090), f64::from_bits(0x3C71AFFC2B91CE27)],
-    [f64::from_bits(0x3FF9E86319E32323), f64::from_bits(0x3C6DD235E10A73BB)],
-    [f64::from_bits(0x3FFA0C667B5DE565), f64::from_bits(0xBC87C50422622263)],
-    [f64::from_bits(0x3FFA309BEC4A2D33), f64::from_bits(0x3C8B1C86E3E231D5)],
-    [f64::from_bits(0x3FFA5503B23E255D), f64::from_bits(0xBC91BBD1D3BCBB15)],
-    [f64::from_bits(0x3FFA799E1330B358), f64::from_bits(0x3C90CC319CEE31D2)],
-    [f64::from_bits(0x3FFA9E6B5579FDBF), f64::from_bits(0x3C8469846E735AB3)],
-    [f64::from_bits(0x3FFAC36BBFD3F37A), f64::from_bits(0xBC82DFCD978E9DB4)],
-    [f64::from_bits(0x3FFAE89F995AD3AD), f64::from_bits(0x3C8C1A7792CB3387)],
-    [f64::from_bits(0x3FFB0E07298DB666), f64::from_bits(0xBC907B8F4AD1D9FA)],
-    [f64::from_bits(0x3FFB33A2B84F15FB), f64::from_bits(0xBC55C3D956DCAEBA)],
-    [f64::from_bits(0x3FFB59728DE5593A), f64::from_bits(0xBC90A40E3DA6F640)],
-    [f64::from_bits(0x3FFB7F76F2FB5E47), f64::from_bits(0xBC68D6F438AD9334)],
-    [f64::from_bits(0x3FFBA5B030A1064A), f64::from_bits(0xBC91EEE26B588A35)],
-    [f64::from_bits(0x3FFBCC1E904BC1D2), f64::from_bits(0x3C74FFD70A5FDDCD)],
-    [f64::from_bits(0x3FFBF2C25BD71E09), f64::from_bits(0xBC91BDFBFA9298AC)],
-    [f64::from_bits(0x3FFC199BDD85529C), f64::from_bits(0x3C736EAE30AF0CB3)],
-    [f64::from_bits(0x3FFC40AB5FFFD07A), f64::from_bits(0x3C8EE3325C9FFD94)],
-    [f64::from_bits(0x3FFC67F12E57D14B), f64::from_bits(0x3C84E08FD10959AC)],
-    [f64::from_bits(0x3FFC8F6D9406E7B5), f64::from_bits(0x3C63CDAF384E1A67)],
-    [f64::from_bits(0x3FFCB720DCEF9069), f64::from_bits(0x3C676B2C6C921968)],
-    [f64::from_bits(0x3FFCDF0B555DC3FA), f64::from_bits(0xBC808A1883CCB5D2)],
-    [f64::from_bits(0x3FFD072D4A07897C), f64::from_bits(0xBC8FAD5D3FFFFA6F)],
-    [f64::from_bits(0x3FFD2F87080D89F2), f64::from_bits(0xBC900DAE3875A949)],
-    [f64::from_bits(0x3FFD5818DCFBA487), f64::from_bits(0x3C74A385A63D07A7)],
-    [f64::from_bits(0x3FFD80E316C98398), f64::from_bits(0xBC82919E2040220F)],
-    [f64::from_bits(0x3FFDA9E603DB3285), f64::from_bits(0x3C8E5A50D5C192AC)],
-    [f64::from_bits(0x3FFDD321F301B460), f64::from_bits(0x3C843A59AC016B4B)],
-    [f64::from_bits(0x3FFDFC97337B9B5F), f64::from_bits(0xBC82D52107B43E1F)],
-    [f64::from_bits(0x3FFE264614F5A129), f64::from_bits(0xBC892AB93B470DC9)],
-    [f64::from_bits(0x3FFE502EE78B3FF6), f64::from_bits(0x3C74B604603A88D3)],
-    [f64::from_bits(0x3FFE7A51FBC74C83), f64::from_bits(0x3C83C5EC519D7271)],
-    [f64::from_bits(0x3FFEA4AFA2A490DA), f64::from_bits(0xBC8FF7128FD391F0)],
-    [f64::from_bits(0x3FFECF482D8E67F1), f64::from_bits(0xBC8DAE98E223747D)],
-    [f64::from_bits(0x3FFEFA1BEE615A27), f64::from_bits(0x3C8EC3BC41AA2008)],
-    [f64::from_bits(0x3FFF252B376BBA97), f64::from_bits(0x3C842B94C3A9EB32)],
-    [f64::from_bits(0x3FFF50765B6E4540), f64::from_bits(0x3C8A64A931D185EE)],
-    [f64::from_bits(0x3FFF7BFDAD9CBE14), f64::from_bits(0xBC8E37BAE43BE3ED)],
-    [f64::from_bits(0x3FFFA7C1819E90D8), f64::from_bits(0x3C77893B4D91CD9D)],
-    [f64::from_bits(0x3FFFD3C22B8F71F1), f64::from_bits(0x3C5305C14160CC89)],
-];
 
 /// Arguments up to this size take the fast path (2^k stays a normal number).
 pub(crate) const EXP_FAST: f64 = 708.0;
@@ -224,7 +87,86 @@ pub(crate) fn exp2(x0: f64, x1: f64) -> (f64, f64) {
     if !(x0.abs() <= EXP_FAST && x1.abs() <= EXP_FAST) {
         return (x0.exp(), x1.exp());
     }
-    (crate::lanes::exp_fast(x0), crate::lanes::exp_fast(x1))
+    (exp_fast(x0), exp_fast(x1))
+}
+
+/// atan(u) + `base` for |u| ≤ tan(π/8): (`base` + u) + u z Q(z), z = u², Q by Estrin's
+/// scheme (the tail of [`atan2_first_quadrant`], shared by all lane types). `base` + u is
+/// ready while Q is still being evaluated, which takes an addition off the chain.
+#[inline(always)]
+pub(crate) fn atan_reduced<T: Lane>(u: T, base: T) -> T {
+    let c = |i: usize| T::splat(ATAN_Q[i]);
+    let z = u * u;
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let z8 = z4 * z4;
+    let p0 = c(0) + c(1) * z;
+    let p1 = c(2) + c(3) * z;
+    let p2 = c(4) + c(5) * z;
+    let p3 = c(6) + c(7) * z;
+    let p4 = c(8) + c(9) * z;
+    let q0 = p0 + p1 * z2;
+    let q1 = p2 + p3 * z2;
+    let q2 = p4 + c(10) * z2;
+    let poly = (q0 + q1 * z4) + q2 * z8;
+    (base + u) + (u * z) * poly
+}
+
+/// [`atan2_first_quadrant`] with the sectors as selects: each lane divides the numerator and
+/// denominator its branch would have chosen.
+#[inline(always)]
+pub(crate) fn atan2_by_select<T: Lane>(a: T, b: T) -> T {
+    let t = T::splat(TAN_PI_8);
+    let low = a.le(b * t); // θ ≤ π/8
+    let high = b.le(a * t); // θ ≥ 3π/8
+    let num = T::select(low, a, T::select(high, -b, a - b));
+    let den = T::select(low, b, T::select(high, a, a + b));
+    let base = T::select(
+        low,
+        T::splat(0.0),
+        T::select(high, T::splat(2.0 * FRAC_PI_4), T::splat(FRAC_PI_4)),
+    );
+    atan_reduced(num / den, base)
+}
+
+/// [`crate::aero::sgn`] as selects.
+#[inline(always)]
+pub(crate) fn sgn_by_select<T: Lane>(x: T) -> T {
+    let zero = T::splat(0.0);
+    T::select(x.gt(zero), T::splat(1.0), T::select(zero.gt(x), T::splat(-1.0), zero))
+}
+
+/// e^x for |x| ≤ 708, lane by lane, the fast path of [`exp2`] (see there): m = round(128 x/ln2),
+/// r = x − m ln2/128, e^x = s + s q with (s, t_j) from [`Lane::exp_scale`] and
+/// q = t_j + (r + r²/2 + r³/3! + r⁴/4! + r⁵/5!). Within 1 ulp.
+#[inline(always)]
+pub(crate) fn exp_fast<T: Lane>(x: T) -> T {
+    let c = T::splat;
+    let t = x * c(EXP_N_OVER_LN2) + c(EXP_SHIFT);
+    let m = t - c(EXP_SHIFT);
+    // x − m·LN2_N_HI is exact (Sterbenz; m·LN2_N_HI is exact for |m| < 2^17)
+    let r = (x - m * c(LN2_N_HI)) - m * c(LN2_N_LO);
+    let (s, tail) = T::exp_scale(t);
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let [c3, c4, c5] = EXP_TAYLOR;
+    // grouped for a short chain: r², r⁴ and the two pairs side by side
+    let q = (tail + r) + (r2 * (c(0.5) + r * c(c3)) + r4 * (c(c4) + r * c(c5)));
+    s + s * q
+}
+
+/// (e^x₀, e^x₁) for `N` flights, flight j taking [`exp2`]'s fast path iff both of its
+/// arguments do there (and both from libm otherwise, as [`exp2`] does).
+#[inline(always)]
+pub(crate) fn exp_pair_by_flight<T: Pack<N>, const N: usize>(x0: T, x1: T) -> (T, T) {
+    let limit = T::splat(EXP_FAST);
+    if T::all(T::and(x0.abs().le(limit), x1.abs().le(limit))) {
+        (exp_fast(x0), exp_fast(x1))
+    } else {
+        let (a, b) = (x0.unpack(), x1.unpack());
+        let e: [(f64, f64); N] = std::array::from_fn(|j| exp2(a[j], b[j]));
+        (T::pack(e.map(|e| e.0)), T::pack(e.map(|e| e.1)))
+    }
 }
 
 /// ∛a, within 1 ulp of libm's cube root (tested on 200 000 values over 1e-300…1e300), for finite
@@ -251,6 +193,7 @@ pub(crate) fn cbrt(a: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    use crate::lanes::EXP_TABLE;
     #[test]
     fn cbrt_is_within_one_ulp_of_libm() {
         let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(0x5eed);
@@ -401,8 +344,8 @@ mod tests {
             let (ex, ey) = exp2(x, y);
             worst = worst.max(ulps(ex, x.exp())).max(ulps(ey, y.exp()));
             // each lane is exactly the scalar computation, whatever the other lane holds
-            assert_eq!(ex.to_bits(), crate::lanes::exp_fast(x).to_bits());
-            assert_eq!(ey.to_bits(), crate::lanes::exp_fast(y).to_bits());
+            assert_eq!(ex.to_bits(), exp_fast(x).to_bits());
+            assert_eq!(ey.to_bits(), exp_fast(y).to_bits());
             assert_eq!(exp2(y, x), (ey, ex));
         }
         for _ in 0..100_000 {

@@ -1,7 +1,7 @@
 //! Classical RK4 (PHYSICS.md §2): one step of one flight or of several side by side in lanes.
 //! Event location inside a step is crate-internal (`events`).
 
-use crate::aero::CoefficientModel;
+use crate::aero::{CoefficientModel, FlightLane};
 use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::lanes::{Lane, LaneState, Pack, V3};
 use crate::state::RigidState;
@@ -67,7 +67,7 @@ pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
 /// not split for a wind that does not depend on the place (the paper's uniform field), which
 /// keeps that step exactly as small and fast as it was before positions were passed.
 #[inline(always)]
-pub(crate) fn rk4_step_lanes<T: Pack<N>, const N: usize, C: CoefficientModel, P: StagePositions>(
+pub(crate) fn rk4_step_lanes<T: Pack<N> + FlightLane, const N: usize, C: CoefficientModel, P: StagePositions>(
     model: &FlightModel<C>,
     states: [&RigidState; N],
     t: [f64; N],
@@ -133,7 +133,7 @@ impl StageLoad<f64> for ExternalLoad {
 /// (`target_feature`), a closure that held it would be compiled without AVX2 and call every
 /// vector intrinsic out of line (measured: 10× slower).
 #[inline(always)]
-fn rk4_lanes<T: Lane, C: CoefficientModel, L: StageLoad<T>>(
+fn rk4_lanes<T: FlightLane, C: CoefficientModel, L: StageLoad<T>>(
     model: &FlightModel<C>,
     state: &LaneState<T>,
     h: f64,
@@ -268,7 +268,7 @@ mod tests {
             lanes_match::<crate::lanes::F4, 4, C>(model, states, h, wind);
         }
         #[inline(always)]
-        fn lanes_match<T: Pack<N>, const N: usize, C: CoefficientModel>(
+        fn lanes_match<T: Pack<N> + FlightLane, const N: usize, C: CoefficientModel>(
             model: &FlightModel<C>,
             states: &[(RigidState, f64)],
             h: f64,

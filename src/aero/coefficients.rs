@@ -112,7 +112,7 @@ impl Default for AnalyticPlate {
 impl AnalyticPlate {
     /// (C_N, h) at (ε, AR), lane by lane.
     #[inline(always)]
-    pub(crate) fn evaluate<T: Lane>(&self, epsilon: T, aspect_ratio: T) -> (T, T) {
+    pub(crate) fn evaluate<T: super::FlightLane>(&self, epsilon: T, aspect_ratio: T) -> (T, T) {
         // (1/C_N90 is loop-invariant in a flight; C_Lα is shared with ΔC_N)
         let k = lift_slope_lanes(aspect_ratio) * T::splat(1.0 / self.c_n90);
         // tanh(kε)/tanh(kπ/2) through two exponentials: with a = e^{−2kε}, b = e^{−kπ},

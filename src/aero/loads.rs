@@ -4,7 +4,7 @@ use super::coefficients::{lift_slope, lift_slope_lanes, CoefficientModel};
 use super::flow::FlowAngles;
 use super::sgn;
 use crate::environment::{AeroOptions, Environment};
-use crate::lanes::{lane_pick, Lane, V3};
+use crate::lanes::{lane_pick, V3};
 use crate::plate::Plate;
 use glam::DVec3;
 use std::f64::consts::FRAC_PI_2;
@@ -123,7 +123,7 @@ impl From<LaneLoads<f64>> for BodyLoads {
 /// Written over [`Lane`]: one flight (`f64`) or two side by side, with every branch a lane
 /// select that picks what the branch computes.
 #[inline(always)]
-pub(crate) fn body_loads_scaled<T: Lane, C: CoefficientModel + ?Sized>(
+pub(crate) fn body_loads_scaled<T: super::FlightLane, C: CoefficientModel + ?Sized>(
     plate: &Plate,
     env: &Environment,
     options: &AeroOptions,

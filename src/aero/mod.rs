@@ -8,11 +8,13 @@
 
 pub mod coefficients;
 pub mod flow;
+mod lane;
 pub mod loads;
 pub mod table;
 
 pub use coefficients::{AeroCoefficients, AnalyticPlate, CoefficientModel};
 pub use flow::FlowAngles;
+pub(crate) use lane::FlightLane;
 pub use loads::{body_loads, BodyLoads};
 pub use table::CoefficientTable;
 

@@ -12,14 +12,11 @@
 //! square roots and about 400 multiplications and additions, and one packed instruction
 //! serves every lane.
 
-use crate::elementary::{
-    atan2_first_quadrant, exp2, ATAN_Q, EXP_FAST, EXP_N_OVER_LN2, EXP_SHIFT, EXP_TABLE, EXP_TABLE_BITS, EXP_TAYLOR,
-    LN2_N_HI, LN2_N_LO, TAN_PI_8,
-};
-use std::f64::consts::FRAC_PI_4;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+mod exp_table;
 mod vector;
+pub(crate) use exp_table::{EXP_TABLE, EXP_TABLE_BITS};
 pub(crate) use vector::{LaneState, Q4, V3};
 
 /// A number type the right-hand side can be written in: `f64` (one flight) or [`F2`] (two).
@@ -53,19 +50,6 @@ pub(crate) trait Lane:
     /// Whether `mask` holds in every lane, in none, or in some (`f64`: never `Some`). The
     /// [`lane_pick!`] macro branches on it.
     fn decide(mask: Self::Mask) -> Decided;
-    /// [`crate::aero::sgn`]: 1, −1 or 0 (NaN → 0).
-    fn sgn(self) -> Self;
-    /// [`atan2_first_quadrant`] lane by lane.
-    fn atan2_first_quadrant(a: Self, b: Self) -> Self;
-    /// (e^x₀, e^x₁) as [`exp2`] computes them for each flight.
-    fn exp_pair(x0: Self, x1: Self) -> (Self, Self);
-    /// C_N and h of `model` at (ε, γ, AR), lane by lane.
-    fn coefficients<C: crate::aero::CoefficientModel + ?Sized>(
-        model: &C,
-        epsilon: Self,
-        gamma: Self,
-        aspect_ratio: Self,
-    ) -> (Self, Self);
 }
 
 impl Lane for f64 {
@@ -121,28 +105,6 @@ impl Lane for f64 {
         } else {
             Decided::None
         }
-    }
-    #[inline(always)]
-    fn sgn(self) -> Self {
-        crate::aero::sgn(self)
-    }
-    #[inline(always)]
-    fn atan2_first_quadrant(a: Self, b: Self) -> Self {
-        atan2_first_quadrant(a, b)
-    }
-    #[inline(always)]
-    fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
-        exp2(x0, x1)
-    }
-    #[inline(always)]
-    fn coefficients<C: crate::aero::CoefficientModel + ?Sized>(
-        model: &C,
-        epsilon: Self,
-        gamma: Self,
-        aspect_ratio: Self,
-    ) -> (Self, Self) {
-        let c = model.coefficients(epsilon, gamma, aspect_ratio);
-        (c.normal, c.centre_of_pressure)
     }
 }
 
@@ -224,71 +186,6 @@ impl<T: Lane> Pick<T> for V3<T> {
     }
 }
 
-/// atan(u) + `base` for |u| ≤ tan(π/8): (`base` + u) + u z Q(z), z = u², Q by Estrin's
-/// scheme (the tail of [`atan2_first_quadrant`], shared by all lane types). `base` + u is
-/// ready while Q is still being evaluated, which takes an addition off the chain.
-#[inline(always)]
-pub(crate) fn atan_reduced<T: Lane>(u: T, base: T) -> T {
-    let c = |i: usize| T::splat(ATAN_Q[i]);
-    let z = u * u;
-    let z2 = z * z;
-    let z4 = z2 * z2;
-    let z8 = z4 * z4;
-    let p0 = c(0) + c(1) * z;
-    let p1 = c(2) + c(3) * z;
-    let p2 = c(4) + c(5) * z;
-    let p3 = c(6) + c(7) * z;
-    let p4 = c(8) + c(9) * z;
-    let q0 = p0 + p1 * z2;
-    let q1 = p2 + p3 * z2;
-    let q2 = p4 + c(10) * z2;
-    let poly = (q0 + q1 * z4) + q2 * z8;
-    (base + u) + (u * z) * poly
-}
-
-/// [`atan2_first_quadrant`] with the sectors as selects: each lane divides the numerator and
-/// denominator its branch would have chosen.
-#[inline(always)]
-fn atan2_by_select<T: Lane>(a: T, b: T) -> T {
-    let t = T::splat(TAN_PI_8);
-    let low = a.le(b * t); // θ ≤ π/8
-    let high = b.le(a * t); // θ ≥ 3π/8
-    let num = T::select(low, a, T::select(high, -b, a - b));
-    let den = T::select(low, b, T::select(high, a, a + b));
-    let base = T::select(
-        low,
-        T::splat(0.0),
-        T::select(high, T::splat(2.0 * FRAC_PI_4), T::splat(FRAC_PI_4)),
-    );
-    atan_reduced(num / den, base)
-}
-
-/// [`crate::aero::sgn`] as selects.
-#[inline(always)]
-fn sgn_by_select<T: Lane>(x: T) -> T {
-    let zero = T::splat(0.0);
-    T::select(x.gt(zero), T::splat(1.0), T::select(zero.gt(x), T::splat(-1.0), zero))
-}
-
-/// e^x for |x| ≤ 708, lane by lane, the fast path of [`exp2`] (see there): m = round(128 x/ln2),
-/// r = x − m ln2/128, e^x = s + s q with (s, t_j) from [`Lane::exp_scale`] and
-/// q = t_j + (r + r²/2 + r³/3! + r⁴/4! + r⁵/5!). Within 1 ulp.
-#[inline(always)]
-pub(crate) fn exp_fast<T: Lane>(x: T) -> T {
-    let c = T::splat;
-    let t = x * c(EXP_N_OVER_LN2) + c(EXP_SHIFT);
-    let m = t - c(EXP_SHIFT);
-    // x − m·LN2_N_HI is exact (Sterbenz; m·LN2_N_HI is exact for |m| < 2^17)
-    let r = (x - m * c(LN2_N_HI)) - m * c(LN2_N_LO);
-    let (s, tail) = T::exp_scale(t);
-    let r2 = r * r;
-    let r4 = r2 * r2;
-    let [c3, c4, c5] = EXP_TAYLOR;
-    // grouped for a short chain: r², r⁴ and the two pairs side by side
-    let q = (tail + r) + (r2 * (c(0.5) + r * c(c3)) + r4 * (c(c4) + r * c(c5)));
-    s + s * q
-}
-
 /// [`Lane::exp_scale`] for one lane: j = the low 7 bits of t, and (bits(t) − j) << 45 =
 /// k << 52 (mod 2⁶⁴; the bits of 1.5·2⁵² shift out), added to the bits of h_j.
 #[inline(always)]
@@ -297,41 +194,6 @@ pub(crate) fn exp_scale_lane(t: f64) -> (f64, f64) {
     let [h, tail] = EXP_TABLE[(bits & ((1 << EXP_TABLE_BITS) - 1)) as usize];
     let k = (bits & !((1 << EXP_TABLE_BITS) - 1)) << (52 - EXP_TABLE_BITS);
     (f64::from_bits(h.to_bits().wrapping_add(k)), tail)
-}
-
-/// (e^x₀, e^x₁) for `N` flights, flight j taking [`exp2`]'s fast path iff both of its
-/// arguments do there (and both from libm otherwise, as [`exp2`] does).
-#[inline(always)]
-fn exp_pair_by_flight<T: Pack<N>, const N: usize>(x0: T, x1: T) -> (T, T) {
-    let limit = T::splat(EXP_FAST);
-    if T::all(T::and(x0.abs().le(limit), x1.abs().le(limit))) {
-        (exp_fast(x0), exp_fast(x1))
-    } else {
-        let (a, b) = (x0.unpack(), x1.unpack());
-        let e: [(f64, f64); N] = std::array::from_fn(|j| exp2(a[j], b[j]));
-        (T::pack(e.map(|e| e.0)), T::pack(e.map(|e| e.1)))
-    }
-}
-
-/// C_N and h of `model` for `N` (even) lanes, through its two-lane hook.
-#[inline(always)]
-fn coefficients_by_pairs<T: Pack<N>, const N: usize, C: crate::aero::CoefficientModel + ?Sized>(
-    model: &C,
-    epsilon: T,
-    gamma: T,
-    aspect_ratio: T,
-) -> (T, T) {
-    if let Some(plate) = model.as_analytic() {
-        return plate.evaluate(epsilon, aspect_ratio);
-    }
-    let (e, g, a) = (epsilon.unpack(), gamma.unpack(), aspect_ratio.unpack());
-    let (mut n, mut h) = ([0.0; N], [0.0; N]);
-    for k in (0..N).step_by(2) {
-        let c = model.coefficients_pair([e[k], e[k + 1]], [g[k], g[k + 1]], [a[k], a[k + 1]]);
-        (n[k], n[k + 1]) = (c[0].normal, c[1].normal);
-        (h[k], h[k + 1]) = (c[0].centre_of_pressure, c[1].centre_of_pressure);
-    }
-    (T::pack(n), T::pack(h))
 }
 
 /// A vector lane type over a backend module `$imp` (which provides the same functions for
@@ -408,27 +270,6 @@ macro_rules! vector_lane {
                     m if m == (1 << $n) - 1 => Decided::All,
                     _ => Decided::Some,
                 }
-            }
-            #[inline(always)]
-            fn sgn(self) -> Self {
-                sgn_by_select(self)
-            }
-            #[inline(always)]
-            fn atan2_first_quadrant(a: Self, b: Self) -> Self {
-                atan2_by_select(a, b)
-            }
-            #[inline(always)]
-            fn exp_pair(x0: Self, x1: Self) -> (Self, Self) {
-                exp_pair_by_flight::<Self, $n>(x0, x1)
-            }
-            #[inline(always)]
-            fn coefficients<C: crate::aero::CoefficientModel + ?Sized>(
-                model: &C,
-                epsilon: Self,
-                gamma: Self,
-                aspect_ratio: Self,
-            ) -> (Self, Self) {
-                coefficients_by_pairs::<Self, $n, C>(model, epsilon, gamma, aspect_ratio)
             }
         }
 

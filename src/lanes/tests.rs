@@ -1,5 +1,7 @@
 //! The lane types against scalar arithmetic and libm, bit for bit where claimed.
 use super::*;
+use crate::aero::FlightLane;
+use crate::elementary::{atan2_first_quadrant, exp2, exp_fast, EXP_FAST};
 use rand::{RngExt, SeedableRng};
 
 const SPECIAL: [f64; 12] = [
@@ -53,7 +55,7 @@ fn four_lane_ops() {
 /// Every operation of `T` gives, in each lane, what the f64 operation gives, whatever the
 /// other lanes hold.
 #[inline(always)]
-fn lane_ops_are_scalar_ops<T: Pack<N>, const N: usize>() {
+fn lane_ops_are_scalar_ops<T: Pack<N> + FlightLane, const N: usize>() {
     let v = values();
     let mut rng = rand_pcg::Pcg64::seed_from_u64(42);
     for (k, &a) in v.iter().enumerate() {
@@ -93,7 +95,7 @@ fn lane_ops_are_scalar_ops<T: Pack<N>, const N: usize>() {
 
 /// Each flight takes exp2's fast path or its fallback on its own arguments.
 #[inline(always)]
-fn exp_pairs_per_flight<T: Pack<N>, const N: usize>() {
+fn exp_pairs_per_flight<T: Pack<N> + FlightLane, const N: usize>() {
     let mut rng = rand_pcg::Pcg64::seed_from_u64(43);
     let mut x: Vec<f64> = (0..2000).map(|_| rng.random_range(-20.0..0.0)).collect();
     x.extend([-708.0, 708.0, -708.5, -800.0, 710.0, f64::NAN, 0.0, -0.0]);

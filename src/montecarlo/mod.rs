@@ -29,7 +29,7 @@ use fold::Fold;
 pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
 pub use summary::{ChunkSummary, QuantityMoments, QuantityStats, Summary, SummaryStats, Tally};
 
-use crate::aero::{AnalyticPlate, CoefficientModel};
+use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::error::{Error, Result};
 use crate::gust::GustSpec;
 use crate::impact::{Contact, Surface};
@@ -235,7 +235,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// so the lane width never changes results. `make(sim, index, result)` turns each ended
     /// flight into a `T`; `out` gets them in index order.
     #[inline(always)]
-    fn fly_range<L: Pack<N>, const N: usize, T, M: MeanWindOf>(
+    fn fly_range<L: Pack<N> + FlightLane, const N: usize, T, M: MeanWindOf>(
         &self,
         sims: &mut [Simulation<GustSpec, &C>; N],
         range: Range<u64>,

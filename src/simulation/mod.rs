@@ -1,6 +1,6 @@
 //! The [`Simulation`] builder and driver: one plate, one flight, stepped or run to impact.
 
-use crate::aero::{AnalyticPlate, CoefficientModel};
+use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::error::{finite, finite_vec, Error, Result};
 use crate::events::{first_root, HermiteSegment};
@@ -335,7 +335,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// the Monte Carlo engine chooses it once per run, so that its lane loop holds one copy
     /// of the step.
     #[inline(always)]
-    pub(crate) fn advance_lanes<T: Pack<N>, const N: usize, M: MeanWindOf>(
+    pub(crate) fn advance_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
         mut sims: [&mut Self; N],
     ) -> [Result<bool>; N] {
         if M::LOADED {

@@ -1,0 +1,150 @@
+//! The crate's structure: no import cycle between its top-level modules, and no source file
+//! above 600 lines. Reads `src/` as text: an import is a `crate::<module>` path outside
+//! comments and outside test modules and files.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("src is readable") {
+        let path = entry.expect("directory entry").path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+fn is_test_file(path: &Path) -> bool {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    name == "tests.rs" || name.ends_with("_tests.rs")
+}
+
+/// Top-level module of a file under `src/` (`None` for lib.rs).
+fn module_of(src: &Path, path: &Path) -> Option<String> {
+    let rel = path.strip_prefix(src).ok()?;
+    let first = rel.components().next()?.as_os_str().to_str()?;
+    let name = first.trim_end_matches(".rs");
+    (name != "lib").then(|| name.to_string())
+}
+
+/// The `crate::<name>` modules a source text imports, outside comments and test modules.
+fn imports(text: &str) -> BTreeSet<String> {
+    let code = text
+        .find("#[cfg(test)]\nmod tests")
+        .or_else(|| text.find("#[cfg(test)]\npub(crate) mod tests"))
+        .map_or(text, |i| &text[..i]);
+    let mut out = BTreeSet::new();
+    for line in code.lines() {
+        let line = line.trim_start();
+        if line.starts_with("//") {
+            continue;
+        }
+        let mut rest = line;
+        while let Some(i) = rest.find("crate::") {
+            rest = &rest[i + "crate::".len()..];
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_ascii_lowercase() || *c == '_')
+                .collect();
+            if !name.is_empty() && name != "prelude" {
+                out.insert(name);
+            }
+        }
+    }
+    out
+}
+
+fn graph() -> BTreeMap<String, BTreeSet<String>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let mut g: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for f in files.iter().filter(|f| !is_test_file(f)) {
+        let Some(m) = module_of(&src, f) else { continue };
+        let text = std::fs::read_to_string(f).expect("readable source");
+        let deps = g.entry(m.clone()).or_default();
+        deps.extend(imports(&text).into_iter().filter(|d| *d != m));
+    }
+    g
+}
+
+/// A cycle of `g` as a path, if there is one.
+fn find_cycle(g: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        g: &BTreeMap<String, BTreeSet<String>>,
+        m: &str,
+        state: &mut BTreeMap<String, u8>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        state.insert(m.to_string(), 1);
+        path.push(m.to_string());
+        for d in g.get(m).into_iter().flatten() {
+            match state.get(d.as_str()) {
+                Some(1) => {
+                    let start = path.iter().position(|p| p == d).expect("on the path");
+                    let mut c = path[start..].to_vec();
+                    c.push(d.clone());
+                    return Some(c);
+                }
+                None => {
+                    if let Some(c) = visit(g, d, state, path) {
+                        return Some(c);
+                    }
+                }
+                _ => {}
+            }
+        }
+        path.pop();
+        state.insert(m.to_string(), 2);
+        None
+    }
+    let mut state = BTreeMap::new();
+    for m in g.keys() {
+        if !state.contains_key(m) {
+            if let Some(c) = visit(g, m, &mut state, &mut Vec::new()) {
+                return Some(c);
+            }
+        }
+    }
+    None
+}
+
+#[test]
+fn the_cycle_finder_finds_a_planted_cycle() {
+    // the check itself must be able to fail
+    let mut g: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    g.entry("a".into()).or_default().insert("b".into());
+    g.entry("b".into()).or_default().insert("c".into());
+    assert_eq!(find_cycle(&g), None);
+    g.entry("c".into()).or_default().insert("a".into());
+    assert_eq!(find_cycle(&g).map(|c| c.len()), Some(4));
+    assert_eq!(
+        imports("use crate::lanes::Lane;\n// crate::aero in a comment\nlet x = crate::wind::MeanWind::new(1.0);"),
+        ["lanes".to_string(), "wind".to_string()].into_iter().collect()
+    );
+}
+
+#[test]
+fn no_import_cycle_between_top_level_modules() {
+    let g = graph();
+    assert!(g.len() > 15, "read {} modules", g.len());
+    assert_eq!(find_cycle(&g), None, "import graph: {g:#?}");
+}
+
+#[test]
+fn no_source_file_above_600_lines() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let long: Vec<(String, usize)> = files
+        .iter()
+        .map(|f| {
+            let n = std::fs::read_to_string(f).expect("readable source").lines().count();
+            (f.display().to_string(), n)
+        })
+        .filter(|(_, n)| *n > 600)
+        .collect();
+    assert!(long.is_empty(), "{long:?}");
+}
