@@ -1,4 +1,4 @@
-//! The state derivative of PHYSICS.md §2: Newton–Euler with quaternion kinematics.
+//! The state derivative of docs/MODEL.md §2: Newton–Euler with quaternion kinematics.
 
 use crate::aero::loads::{body_loads_scaled, LaneLoads};
 use crate::aero::{BodyLoads, CoefficientModel, FlightLane};

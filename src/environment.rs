@@ -1,4 +1,4 @@
-//! Air, gravity and the aerodynamic model switches (PHYSICS.md §1, §4).
+//! Air, gravity and the aerodynamic model switches (docs/MODEL.md §1, §4).
 
 use crate::error::{finite, finite_vec, non_negative, Result};
 use glam::DVec3;

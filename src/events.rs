@@ -1,4 +1,4 @@
-//! Events inside a step (PHYSICS.md §5): the cubic Hermite interpolant of the centroid path
+//! Events inside a step (docs/MODEL.md §5): the cubic Hermite interpolant of the centroid path
 //! over one RK4 step, and the root finding that locates ground, plane, building and facade
 //! events on it.
 

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-/// Rotation R_y(a) about the vertical y axis by `a` (radians), PHYSICS.md §7:
+/// Rotation R_y(a) about the vertical y axis by `a` (radians), docs/MODEL.md §7:
 /// x' = x cos a + z sin a, y' = y, z' = −x sin a + z cos a.
 #[inline]
 pub fn rotate_y(v: DVec3, a: f64) -> DVec3 {

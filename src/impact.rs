@@ -1,4 +1,4 @@
-//! What a flight reports: the impact and the vertical-plane crossings (PHYSICS.md §5).
+//! What a flight reports: the impact and the vertical-plane crossings (docs/MODEL.md §5).
 
 use crate::plate::Plate;
 use crate::state::canonical;

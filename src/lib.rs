@@ -2,7 +2,7 @@
 //!
 //! Six-degree-of-freedom flight and Monte Carlo trajectory model of wind-borne plate debris
 //! (roof sheathing panels), after "Numerical simulation of 3-D probabilistic trajectory of
-//! plate-type wind-borne debris" and the specification in `PHYSICS.md`.
+//! plate-type wind-borne debris", with the equations as implemented in `docs/MODEL.md`.
 //!
 //! ## Conventions
 //! * SI units throughout; angles in radians in the API (degrees only in presets, tables and

@@ -1,4 +1,4 @@
-//! Plate geometry, mass and principal inertia (PHYSICS.md §1).
+//! Plate geometry, mass and principal inertia (docs/MODEL.md §1).
 
 use crate::error::{positive, Result};
 use glam::DVec3;
@@ -102,7 +102,7 @@ impl Plate {
         let (x2, y2, z2) = (self.l_x * self.l_x, self.l_y * self.l_y, self.l_z * self.l_z);
         DVec3::new(y2 + z2, x2 + z2, x2 + y2) * (self.mass / 12.0)
     }
-    /// Damping reference lengths ℓ = (√(l_Y²+l_Z²), l_Z, l_Y), m (PHYSICS.md §4).
+    /// Damping reference lengths ℓ = (√(l_Y²+l_Z²), l_Z, l_Y), m (docs/MODEL.md §4).
     pub fn damping_lengths(&self) -> DVec3 {
         DVec3::new(self.diagonal, self.l_z, self.l_y)
     }

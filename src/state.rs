@@ -1,4 +1,4 @@
-//! Rigid-body state of the plate (PHYSICS.md §1).
+//! Rigid-body state of the plate (docs/MODEL.md §1).
 
 use glam::{DQuat, DVec3, EulerRot};
 
@@ -32,7 +32,7 @@ impl RigidState {
         }
     }
 
-    /// Orientation from Euler angles in the convention of PHYSICS.md §7:
+    /// Orientation from Euler angles in the convention of docs/MODEL.md §7:
     /// `q = q_y(yaw) ⊗ q_z(pitch) ⊗ q_x(roll)`, i.e. first a rotation `yaw` about the global
     /// vertical **y**, then `pitch` about the once-rotated **z**, then `roll` about the twice-
     /// rotated **x** (intrinsic Y–Z–X; glam `EulerRot::YZX`). Angles in radians; the result

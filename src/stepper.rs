@@ -1,4 +1,4 @@
-//! Classical RK4 (PHYSICS.md §2): one step of one flight or of several side by side in lanes.
+//! Classical RK4 (docs/MODEL.md §2): one step of one flight or of several side by side in lanes.
 //! Event location inside a step is crate-internal (`events`).
 
 use crate::aero::{CoefficientModel, FlightLane};

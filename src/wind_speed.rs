@@ -1,4 +1,4 @@
-//! The flight's initial wind speed V_H: fixed, Gumbel, or any distribution (PHYSICS.md §6).
+//! The flight's initial wind speed V_H: fixed, Gumbel, or any distribution (docs/MODEL.md §6).
 
 use crate::error::{finite, positive, Result};
 use crate::rng::{open_unit_f64, FlightRng};

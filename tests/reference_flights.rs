@@ -1,4 +1,4 @@
-//! Whole flights against the independent reference values of PHYSICS.md §9.
+//! Whole flights against the independent reference values of docs/MODEL.md §9.
 
 mod common;
 use common::*;

@@ -1,4 +1,4 @@
-//! Normal-force and centre-of-pressure coefficients (PHYSICS.md §4, "Coefficients").
+//! Normal-force and centre-of-pressure coefficients (docs/MODEL.md §4, "Coefficients").
 
 use crate::lanes::{Lane, F2};
 use std::f64::consts::{FRAC_2_PI, PI};
@@ -92,7 +92,7 @@ pub(crate) fn lift_slope_lanes<T: Lane>(aspect_ratio: T) -> T {
     T::splat(2.0 * PI) * aspect_ratio / (aspect_ratio + T::splat(2.0))
 }
 
-/// The default analytic flat plate (PHYSICS.md §4):
+/// The default analytic flat plate (docs/MODEL.md §4):
 /// C_N = C_N90 · tanh(kε)/tanh(kπ/2) with k = C_Lα/C_N90, and h(ε) = ¼(1 − 2ε/π).
 ///
 /// It is exactly C_N90 face-on for every γ, and its slope at ε = 0 is C_Lα/tanh(kπ/2).

@@ -1,4 +1,4 @@
-//! Flow angles and plate planform seen by the relative wind (PHYSICS.md §3).
+//! Flow angles and plate planform seen by the relative wind (docs/MODEL.md §3).
 
 use crate::elementary::atan2_first_quadrant;
 use crate::plate::Plate;

@@ -1,4 +1,4 @@
-//! Normal force, rotational ΔC_N, centre-of-pressure and damping moments (PHYSICS.md §4).
+//! Normal force, rotational ΔC_N, centre-of-pressure and damping moments (docs/MODEL.md §4).
 
 use super::coefficients::{lift_slope, lift_slope_lanes, CoefficientModel};
 use super::flow::FlowAngles;

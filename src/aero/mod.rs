@@ -1,5 +1,5 @@
 //! Aerodynamics of a flat plate: flow angles, coefficient models, and loads
-//! (PHYSICS.md §3–4).
+//! (docs/MODEL.md §3–4).
 //!
 //! * [`flow`]: relative velocity in body axes → ε, γ, span, AR, chord.
 //! * [`coefficients`]: the [`CoefficientModel`] trait and the default [`AnalyticPlate`].
@@ -18,7 +18,7 @@ pub(crate) use lane::FlightLane;
 pub use loads::{body_loads, BodyLoads};
 pub use table::CoefficientTable;
 
-/// Sign function with sgn(0) = 0 (PHYSICS.md §4), unlike `f64::signum`.
+/// Sign function with sgn(0) = 0 (docs/MODEL.md §4), unlike `f64::signum`.
 #[inline]
 pub fn sgn(x: f64) -> f64 {
     if x > 0.0 {

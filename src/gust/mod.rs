@@ -1,4 +1,4 @@
-//! Gust models: dimensionless gust factors added to the mean wind (PHYSICS.md §6).
+//! Gust models: dimensionless gust factors added to the mean wind (docs/MODEL.md §6).
 //!
 //! A [`GustModel`] is asked for the gust at every RK4 stage, with a [`StageClock`] that says
 //! which step and stage it is (and, in a field with a place to give, a [`FlowPoint`]), and
@@ -29,7 +29,7 @@ use glam::DVec3;
 pub struct StageClock {
     /// Step index n (the step starts at t = n h).
     pub step: u64,
-    /// RK4 stage, 0..4 (stage i + 1 of PHYSICS.md §6).
+    /// RK4 stage, 0..4 (stage i + 1 of docs/MODEL.md §6).
     pub stage: u8,
     /// Stage time, s: n h, n h + h/2, n h + h/2, n h + h.
     pub time: f64,

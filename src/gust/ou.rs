@@ -1,4 +1,4 @@
-//! Ornstein–Uhlenbeck gusts (PHYSICS.md §6, beyond the paper).
+//! Ornstein–Uhlenbeck gusts (docs/MODEL.md §6, beyond the paper).
 
 use super::{GustModel, StageClock};
 use crate::error::{non_negative, positive, Result};

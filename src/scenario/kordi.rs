@@ -1,4 +1,4 @@
-//! Kordi et al. (2010) roof-panel scenarios and wind-tunnel targets (PHYSICS.md §7).
+//! Kordi et al. (2010) roof-panel scenarios and wind-tunnel targets (docs/MODEL.md §7).
 
 use super::Scenario;
 use crate::error::{finite, Error, Result};
@@ -208,7 +208,7 @@ pub fn start_state(direction: f64) -> RigidState {
     )
 }
 
-/// Table values interpolated to `direction_deg` by the rules of PHYSICS.md §7: mean and std
+/// Table values interpolated to `direction_deg` by the rules of docs/MODEL.md §7: mean and std
 /// of U and both gust factors linear in |θ_w|, held at the 60° values beyond 60°; the MC count
 /// is the larger of the two neighbours.
 pub fn interpolated_row(direction_deg: f64) -> Result<KordiRow> {

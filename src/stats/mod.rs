@@ -1,4 +1,4 @@
-//! Statistics of PHYSICS.md §8: moments (streaming and two-pass), distribution fits, kernel
+//! Statistics of docs/MODEL.md §8: moments (streaming and two-pass), distribution fits, kernel
 //! density, Kolmogorov–Smirnov with a parametric-bootstrap p-value, relative errors.
 
 mod fit;
@@ -9,7 +9,7 @@ pub use fit::{fit_gumbel, fit_lognormal, GaussianKde, LogNormal};
 pub use ks::{kolmogorov_p_value, ks_bootstrap_p_value, ks_gumbel, ks_lognormal, ks_statistic, KsResult};
 pub use moments::{describe, Descriptive, Moments};
 
-/// Relative error ε = (x − x₀)/x₀ (Eq. 21), with the scale floor of PHYSICS.md §8: when
+/// Relative error ε = (x − x₀)/x₀ (Eq. 21), with the scale floor of docs/MODEL.md §8: when
 /// |x₀| < 1 % of `scale` (landing distance for positions, impact speed for velocities), x₀ in
 /// the denominator is replaced by `scale`.
 pub fn relative_error(x: f64, reference: f64, scale: f64) -> f64 {

@@ -103,7 +103,7 @@ impl TargetStats {
     }
 
     /// SRSS of the relative errors of the given targets; positions use the landing distance
-    /// √(X_avg² + Z_avg²) of the targets as the scale floor (PHYSICS.md §8), shape statistics
+    /// √(X_avg² + Z_avg²) of the targets as the scale floor (docs/MODEL.md §8), shape statistics
     /// their own value.
     pub fn error(&self, s: &SummaryStats) -> f64 {
         let scale = self.x_mean.unwrap_or(0.0).hypot(self.z_mean.unwrap_or(0.0));

@@ -8,7 +8,7 @@ use crate::scenario::Scenario;
 use crate::simulation::Simulation;
 use crate::stats::{relative_error, srss};
 
-/// Relative errors (Eq. 21 with the scale floor of PHYSICS.md §8) of one flight against the
+/// Relative errors (Eq. 21 with the scale floor of docs/MODEL.md §8) of one flight against the
 /// reference flight, and their SRSS (Eq. 22).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

@@ -1,4 +1,4 @@
-//! A gable-roofed building as a convex solid (PHYSICS.md §7 geometry).
+//! A gable-roofed building as a convex solid (docs/MODEL.md §7 geometry).
 
 use crate::error::{finite, finite_vec, positive, Error, Result};
 use crate::events::{bisect_root, HermiteSegment};
@@ -35,7 +35,7 @@ const FACES: [Face; 6] = [
 
 /// A building: rectangular footprint (`width` across the ridge, `length` along it) centred at
 /// `centre` (x, base height, z), turned by `heading` about the vertical with the rotation
-/// R_y(heading) of PHYSICS.md §7 (x' = x cos a + z sin a, z' = −x sin a + z cos a); walls up to
+/// R_y(heading) of docs/MODEL.md §7 (x' = x cos a + z sin a, z' = −x sin a + z cos a); walls up to
 /// `eave_height`, a gable prism up to `ridge_height` (ridge along the local W axis at u = 0;
 /// `ridge_height == eave_height` gives a flat roof). Heights are above the base. The solid is
 /// convex: seven half-spaces n·p ≤ d (four walls, two roof planes, the base).
@@ -348,7 +348,7 @@ mod tests {
         assert!(!b.contains(DVec3::new(0.0, 7.53, 0.0)));
         assert!(b.contains(DVec3::new(4.5, 6.0, 5.0)));
         assert!(!b.contains(DVec3::new(4.6, 1.0, 0.0)));
-        // the Kordi release point sits 0.24 m above the roof (PHYSICS.md §7): outside
+        // the Kordi release point sits 0.24 m above the roof (docs/MODEL.md §7): outside
         let p = DVec3::new(0.6, 7.56, 3.7);
         assert!(!b.contains(p));
         let roof_y: f64 = 6.0 + (9.14 / 6.0) * (1.0 - 0.6 / 4.57);

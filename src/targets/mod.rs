@@ -3,7 +3,7 @@
 //!
 //! Contact and passes are of the plate's **centroid** (a point): a panel whose edge brushes a
 //! wall while its centroid stays clear does not hit. Both are located inside the step on the
-//! cubic Hermite interpolant, like the ground impact (PHYSICS.md §5).
+//! cubic Hermite interpolant, like the ground impact (docs/MODEL.md §5).
 
 mod building;
 mod facade;

@@ -22,7 +22,7 @@
 //!
 //! ## Placement and the outside
 //! The grid is placed in the global frame by [`GridPlacement`]: global = origin + R_y(heading)
-//! · local (R_y of PHYSICS.md §7), so one grid computed for a building can be turned with it.
+//! · local (R_y of docs/MODEL.md §7), so one grid computed for a building can be turned with it.
 //! Outside the grid's box the field is the `background` profile (uniform (1, 0, 0) when none).
 //! Within `blend` metres inside the box's faces it blends to the background with the C¹
 //! weight 3s² − 2s³ of the distance, so that the field stays continuous; a face at or below

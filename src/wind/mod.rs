@@ -1,4 +1,4 @@
-//! The air the plate flies in: the mean wind field and its reference speed (PHYSICS.md §6).
+//! The air the plate flies in: the mean wind field and its reference speed (docs/MODEL.md §6).
 //!
 //! ## The wind at an RK4 stage
 //! A [`WindField`] gives the mean wind as a *normalised* velocity u(x, t) = U(x, t)/U_ref,
@@ -116,7 +116,7 @@ pub struct LocalTurbulence {
 ///
 /// Implementations must be deterministic (the same position and time give the same bits) so
 /// that Monte Carlo results stay reproducible, and should be continuous in position: RK4
-/// loses its order across a discontinuity. Global axes of PHYSICS.md §1 (x downwind, y up,
+/// loses its order across a discontinuity. Global axes of docs/MODEL.md §1 (x downwind, y up,
 /// z lateral), positions in m, time in s.
 pub trait WindField: std::fmt::Debug + Send + Sync {
     /// The normalised mean wind u = U/U_ref at `position` and `time`, dimensionless.

@@ -11,7 +11,7 @@
 //! law's shear is infinite at 0). Below the floor height z_f the speed falls *linearly* to zero
 //! at the ground: f(z) = f(z_f) · z/z_f for 0 < z < z_f, and 0 at and below the ground. The
 //! profile is continuous there, with a kink at z_f. The velocity points along +x (the wind
-//! direction of PHYSICS.md §1); it has no vertical or lateral part.
+//! direction of docs/MODEL.md §1); it has no vertical or lateral part.
 
 use crate::error::{finite, non_negative, positive, Error, Result};
 use glam::DVec3;

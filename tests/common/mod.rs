@@ -4,7 +4,7 @@
 use windborne::prelude::*;
 use windborne::scenario::start_state;
 
-/// PHYSICS.md §9 reference row.
+/// docs/MODEL.md §9 reference row.
 pub struct Reference {
     pub direction_deg: f64,
     pub v_h: f64,
@@ -63,7 +63,7 @@ pub const REFERENCES: [Reference; 5] = [
     },
 ];
 
-/// The deterministic Kordi reference flight of PHYSICS.md §9.
+/// The deterministic Kordi reference flight of docs/MODEL.md §9.
 pub fn reference_flight(direction_deg: f64, v_h: f64, h: f64) -> Simulation {
     Simulation::builder()
         .plate(Plate::roof_sheathing())
