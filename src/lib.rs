@@ -63,6 +63,9 @@ pub mod wind;
 pub mod wind_speed;
 
 pub use error::{Error, Result, TableError};
+/// glam, whose `DVec3` and `DQuat` are in the API (positions, velocities, orientations), so
+/// that callers use the same version.
+pub use glam;
 
 /// The types most callers need.
 pub mod prelude {

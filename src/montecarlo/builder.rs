@@ -56,8 +56,15 @@ impl Lanes {
 }
 
 /// Builder for [`MonteCarlo`].
+#[must_use = "a builder does nothing until `build` is called"]
 pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
     inner: MonteCarlo<C, W>,
+}
+
+impl<C, W> std::fmt::Debug for MonteCarloBuilder<C, W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_tuple("MonteCarloBuilder").field(&self.inner).finish()
+    }
 }
 
 impl MonteCarlo {

@@ -16,6 +16,7 @@ use std::sync::Arc;
 /// Builder for a [`Simulation`]. Obtain with [`Simulation::builder`]; every setter is
 /// optional except [`initial_state`](Self::initial_state); [`build`](Self::build) validates.
 #[derive(Debug, Clone)]
+#[must_use = "a builder does nothing until `build` is called"]
 pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
     settings: Settings,
     gust: G,
