@@ -6,6 +6,7 @@ use glam::DVec3;
 /// Physical surroundings of a flight.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Environment {
     /// Air density ρ_a, kg/m³ (default 1.225). Zero switches all aerodynamics off.
     pub air_density: f64,
@@ -42,6 +43,7 @@ impl Environment {
 /// Switches for the parts of the aerodynamic model, all on by default.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct AeroOptions {
     /// Rotational correction ΔC_N of Eq. 10 (the Magnus-like force).
     pub rotational_normal_force: bool,

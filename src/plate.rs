@@ -24,6 +24,7 @@ pub struct Plate {
 /// The serialised form of a [`Plate`]: dimensions (m) and mass (kg).
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PlateSpec {
     l_x: f64,
     l_y: f64,

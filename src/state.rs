@@ -10,6 +10,7 @@ use glam::{DQuat, DVec3, EulerRot};
 /// * `angular_velocity`: ω in **body** axes (X_p normal, Y_p, Z_p along the edges), rad/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct RigidState {
     /// Centroid position, global frame, m.
     pub position: DVec3,

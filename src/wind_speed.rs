@@ -7,6 +7,7 @@ use rand::distr::Distribution;
 /// Gumbel (Type I extreme value) distribution F(x) = exp(−exp(−α(x − u))) (Eq. 19).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Gumbel {
     /// Location u, m/s.
     pub location: f64,

@@ -325,6 +325,20 @@ fn scenarios_outcomes_and_summaries_round_trip_through_json() {
     let bad = json.replace("\"mass\":21.9456", "\"mass\":-1.0");
     assert_ne!(bad, json);
     assert!(serde_json::from_str::<windborne::scenario::Scenario>(&bad).is_err());
+    // unknown fields are refused, at the top and inside: a typo must not silently drop a
+    // setting (`"building"` for `"buildings"` would have given no targets at all)
+    for (from, to) in [
+        ("\"buildings\"", "\"building\""),
+        ("\"air_density\"", "\"air_densty\""),
+        ("\"flight_wind_ratio\"", "\"flight_wind_rate\""),
+        ("\"vertical_max\"", "\"vertical\""),
+        ("\"eave_height\"", "\"eaves\""),
+    ] {
+        let typo = json.replacen(from, to, 1);
+        assert_ne!(typo, json, "{from}");
+        let e = serde_json::from_str::<windborne::scenario::Scenario>(&typo).unwrap_err();
+        assert!(e.to_string().contains("unknown field"), "{from}: {e}");
+    }
     let run = MonteCarlo::builder(back)
         .flights(40)
         .seed(3)

@@ -15,6 +15,7 @@ use rand_distr::{Distribution, StandardNormal};
 /// order u, v, w (enabled components only).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OuGust {
     /// σ = (σ_u, σ_v, σ_w), fractions of U_x (≥ 0).
     pub intensity: DVec3,

@@ -27,6 +27,7 @@ use glam::{DQuat, DVec3};
 /// A serialisable description of a family of flights.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Scenario {
     /// Free-form label used in reports.
     pub name: String,

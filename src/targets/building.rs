@@ -57,6 +57,7 @@ pub struct Building {
 /// Serialised form of a [`Building`].
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct BuildingSpec {
     centre: DVec3,
     width: f64,

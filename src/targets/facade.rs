@@ -24,6 +24,7 @@ pub struct Facade {
 /// Serialised form of a [`Facade`].
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct FacadeSpec {
     bottom_centre: DVec3,
     width: f64,

@@ -59,6 +59,7 @@ use std::sync::Arc;
 /// [`WindField`]; with the uniform field the wind is U_x = r V_H along +x everywhere.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MeanWind {
     /// V_H, m/s (≥ 0).
     pub reference_speed: f64,
