@@ -1,6 +1,6 @@
 //! Air, gravity and the aerodynamic model switches (docs/MODEL.md §1, §4).
 
-use crate::error::{finite, finite_vec, non_negative, Result};
+use crate::error::{non_negative, Result};
 use glam::DVec3;
 
 /// Physical surroundings of a flight.
@@ -32,10 +32,16 @@ impl Environment {
         }
     }
 
-    /// Checks ρ_a ≥ 0 and g finite.
+    /// Checks ρ_a ≥ 0 and g ≥ 0, both finite. g = 0 is allowed for analytic limits
+    /// (torque-free rotation, drag-only flight); a negative g (gravity pointing up, usually a
+    /// sign slip) is an error.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `environment.air_density` or `environment.gravity`.
     pub fn validate(&self) -> Result<()> {
         non_negative("environment.air_density", self.air_density)?;
-        finite("environment.gravity", self.gravity)?;
+        non_negative("environment.gravity", self.gravity)?;
         Ok(())
     }
 }
@@ -67,9 +73,22 @@ impl Default for AeroOptions {
 }
 
 impl AeroOptions {
-    /// Checks the damping coefficients are finite.
+    /// Checks the damping coefficients are finite and ≤ 0: a damping moment opposes the
+    /// rotation (Eq. 13); a positive coefficient would feed energy into it.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `aero_options.damping_coefficients` and the bad component.
     pub fn validate(&self) -> Result<()> {
-        finite_vec("aero_options.damping_coefficients", self.damping_coefficients)?;
+        for c in self.damping_coefficients.to_array() {
+            if !(c.is_finite() && c <= 0.0) {
+                return Err(crate::Error::InvalidParameter {
+                    name: "aero_options.damping_coefficients",
+                    value: c,
+                    reason: "each must be finite and <= 0 (damping opposes the rotation)",
+                });
+            }
+        }
         Ok(())
     }
 }

@@ -211,3 +211,45 @@ fn bad_ou_gusts() {
         })
     ));
 }
+
+#[test]
+fn inputs_that_would_hang_or_flip_the_physics_are_refused() {
+    let build = |b: windborne::simulation::SimulationBuilder| b.initial_state(start()).build().map(|_| ());
+    // 60 s at 1e-12 s is 6e13 steps: refused, naming the step
+    let e = build(Simulation::builder().time_step(1e-12)).unwrap_err();
+    assert!(matches!(e, Error::InvalidParameter { name: "time_step", .. }), "{e}");
+    // the limit is time_limit / time_step: the same step over 1 ms is fine
+    assert!(build(Simulation::builder().time_step(1e-12).time_limit(1e-4)).is_ok());
+    assert!(build(Simulation::builder().time_step(6e-7)).is_ok());
+    // gravity pointing up is a sign slip; zero gravity stays allowed (analytic limits)
+    let up = Environment {
+        air_density: 1.225,
+        gravity: -9.81,
+    };
+    let e = build(Simulation::builder().environment(up)).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::InvalidParameter {
+                name: "environment.gravity",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let zero_g = Environment {
+        air_density: 1.225,
+        gravity: 0.0,
+    };
+    assert!(build(Simulation::builder().environment(zero_g)).is_ok());
+    // a damping coefficient > 0 would feed the rotation
+    let pumping = AeroOptions {
+        damping_coefficients: glam::DVec3::new(-0.01, 0.185, -0.2),
+        ..AeroOptions::default()
+    };
+    let e = build(Simulation::builder().aero_options(pumping)).unwrap_err();
+    assert!(
+        matches!(e, Error::InvalidParameter { name: "aero_options.damping_coefficients", value, .. } if value == 0.185),
+        "{e}"
+    );
+}

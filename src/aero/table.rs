@@ -15,6 +15,7 @@ pub const CSV_HEADER: &str = "epsilon_deg,gamma_deg,c_n,h";
 /// a table is made for one plate geometry (its AR(γ) is baked into the data).
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "TableSpec", into = "TableSpec"))]
 pub struct CoefficientTable {
     epsilon_deg: Vec<f64>,
     gamma_deg: Vec<f64>,
@@ -23,8 +24,55 @@ pub struct CoefficientTable {
     h: Vec<f64>,
     /// Uniform node spacing of each axis, when the nodes are exactly `first + i · step`
     /// (enables an O(1) cell search with the same result as the binary search).
-    #[cfg_attr(feature = "serde", serde(skip))]
     uniform: [Option<f64>; 2],
+}
+
+/// Serialised form of a [`CoefficientTable`]: its axes and values (row-major), checked on
+/// the way in like any other table ([`CoefficientTable::from_nodes`]).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TableSpec {
+    epsilon_deg: Vec<f64>,
+    gamma_deg: Vec<f64>,
+    c_n: Vec<f64>,
+    h: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<TableSpec> for CoefficientTable {
+    type Error = TableError;
+    fn try_from(t: TableSpec) -> Result<Self, TableError> {
+        let n = t.epsilon_deg.len() * t.gamma_deg.len();
+        for (what, len) in [("c_n", t.c_n.len()), ("h", t.h.len())] {
+            if len != n {
+                return Err(TableError::Malformed {
+                    line: 0,
+                    message: format!("`{what}` has {len} values for {n} (epsilon_deg, gamma_deg) nodes"),
+                });
+            }
+        }
+        let mut rows = Vec::with_capacity(n);
+        for (i, &e) in t.epsilon_deg.iter().enumerate() {
+            for (j, &g) in t.gamma_deg.iter().enumerate() {
+                let k = i * t.gamma_deg.len() + j;
+                rows.push((e, g, t.c_n[k], t.h[k]));
+            }
+        }
+        Self::from_nodes(&rows)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<CoefficientTable> for TableSpec {
+    fn from(t: CoefficientTable) -> Self {
+        Self {
+            epsilon_deg: t.epsilon_deg,
+            gamma_deg: t.gamma_deg,
+            c_n: t.c_n,
+            h: t.h,
+        }
+    }
 }
 
 impl CoefficientTable {
@@ -276,6 +324,41 @@ mod tests {
 
     fn tiny() -> String {
         "epsilon_deg,gamma_deg,c_n,h\n0,0,0,0.25\n0,90,0.1,0.25\n90,0,1.2,0\n90,90,1.0,0\n".into()
+    }
+
+    #[cfg(feature = "serde")]
+    #[test]
+    fn json_round_trips_and_is_checked_on_the_way_in() {
+        let nodes: Vec<f64> = (0..=9).map(|k| 10.0 * f64::from(k)).collect();
+        let t = CoefficientTable::sample(
+            &AnalyticPlate::default(),
+            &crate::plate::Plate::roof_sheathing(),
+            &nodes,
+            &nodes,
+        )
+        .unwrap();
+        let json = serde_json::to_string(&t).unwrap();
+        let back: CoefficientTable = serde_json::from_str(&json).unwrap();
+        for (e, g) in [(0.3, 0.2), (1.2, 1.5), (0.0, 0.0)] {
+            assert_eq!(back.coefficients(e, g, 2.0), t.coefficients(e, g, 2.0));
+        }
+        assert_eq!(back.uniform, t.uniform);
+        // a ragged table and one that does not reach 90° are refused, not accepted blind
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let mut ragged = v.clone();
+        ragged["c_n"].as_array_mut().unwrap().pop();
+        let e = serde_json::from_value::<CoefficientTable>(ragged)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`c_n` has"), "{e}");
+        let mut short = v.clone();
+        let eps = short["epsilon_deg"].as_array_mut().unwrap();
+        let last = eps.len() - 1;
+        eps[last] = serde_json::json!(80.0);
+        assert!(serde_json::from_value::<CoefficientTable>(short).is_err());
+        let mut typo = v;
+        typo["gamma"] = typo["gamma_deg"].take();
+        assert!(serde_json::from_value::<CoefficientTable>(typo).is_err());
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! [`SimulationBuilder`]: the inputs of one flight, validated by `build`.
 
-use super::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, PASS_CAPACITY};
+use super::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS, PASS_CAPACITY};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::FlightModel;
 use crate::environment::{AeroOptions, Environment};
@@ -196,6 +196,15 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
         gust.validate()?;
         positive("time_step", st.time_step)?;
         positive("time_limit", st.time_limit)?;
+        // no input may hang a flight: at about 0.1–0.2 µs per step, MAX_STEPS is a minute
+        // of one core at most
+        if st.time_limit / st.time_step > MAX_STEPS as f64 {
+            return Err(Error::InvalidParameter {
+                name: "time_step",
+                value: st.time_step,
+                reason: "time_limit / time_step exceeds MAX_STEPS (1e8 steps per flight)",
+            });
+        }
         finite("ground_height", st.ground_height)?;
         for &x in &st.planes {
             finite("record_planes", x)?;

@@ -19,6 +19,11 @@ use std::sync::Arc;
 pub const DEFAULT_TIME_STEP: f64 = 0.05;
 /// Default simulated-time limit, s.
 pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
+/// Largest number of steps a flight may take, `time_limit / time_step` (10⁸): the builder
+/// refuses a smaller step or a longer limit, so that no input can hang a flight (at
+/// 0.1–0.2 µs per step, 10⁸ steps are 10–20 s of one core). The paper's flights take about
+/// 40 steps at h = 0.05 s; a 1 µs step over the default 60 s is 6·10⁷.
+pub const MAX_STEPS: u64 = 100_000_000;
 
 mod builder;
 mod stage;
