@@ -1,6 +1,6 @@
 //! Plate geometry, mass and principal inertia (docs/MODEL.md §1).
 
-use crate::error::{positive, Result};
+use crate::error::{positive, Error, Result};
 use glam::DVec3;
 
 /// A thin rectangular plate: thickness `l_x` along the body normal **X_p**, edges `l_y`
@@ -52,12 +52,31 @@ impl From<Plate> for PlateSpec {
     }
 }
 
+/// Largest thickness of a plate as a fraction of its shorter edge (0.1): the flat-plate model
+/// (normal force only, thin-plate inertia) is for thin plates.
+pub const MAX_THICKNESS_RATIO: f64 = 0.1;
+
 impl Plate {
-    /// Plate of given dimensions (m) and mass (kg); each must be finite and > 0.
+    /// Plate of thickness `l_x` (along the normal X_p), edges `l_y` and `l_z` (m) and mass
+    /// (kg), in that order.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming the argument: a
+    /// value that is not finite and > 0, or a thickness above [`MAX_THICKNESS_RATIO`] of the
+    /// shorter edge — the model is a thin plate (normal force only), and a thick `l_x` is
+    /// almost always the arguments in the wrong order (length, width, thickness).
     pub fn new(l_x: f64, l_y: f64, l_z: f64, mass: f64) -> Result<Self> {
         let (l_y, l_z) = (positive("plate.l_y", l_y)?, positive("plate.l_z", l_z)?);
+        let l_x = positive("plate.l_x", l_x)?;
+        if l_x > MAX_THICKNESS_RATIO * l_y.min(l_z) {
+            return Err(Error::InvalidParameter {
+                name: "plate.l_x",
+                value: l_x,
+                reason: "the thickness comes first and must be at most 0.1 of the shorter edge (l_x, l_y, l_z = thickness, edge along Y_p, edge along Z_p)",
+            });
+        }
         Ok(Self {
-            l_x: positive("plate.l_x", l_x)?,
+            l_x,
             l_y,
             l_z,
             mass: positive("plate.mass", mass)?,
@@ -130,9 +149,13 @@ mod tests {
     fn bad_sizes_are_typed_errors() {
         for (lx, ly, lz, m, name) in [
             (-1.0, 1.0, 1.0, 1.0, "plate.l_x"),
-            (1.0, 0.0, 1.0, 1.0, "plate.l_y"),
-            (1.0, 1.0, f64::NAN, 1.0, "plate.l_z"),
-            (1.0, 1.0, 1.0, -2.0, "plate.mass"),
+            (0.01, 0.0, 1.0, 1.0, "plate.l_y"),
+            (0.01, 1.0, f64::NAN, 1.0, "plate.l_z"),
+            (0.01, 1.0, 1.0, -2.0, "plate.mass"),
+            // length, width, thickness: the natural order, and the wrong one
+            (1.0, 0.5, 0.012, 47.1, "plate.l_x"),
+            // just above a tenth of the shorter edge
+            (0.0501, 0.5, 2.0, 1.0, "plate.l_x"),
         ] {
             match Plate::new(lx, ly, lz, m) {
                 Err(crate::Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
@@ -140,5 +163,8 @@ mod tests {
             }
         }
         assert!(Plate::from_density(0.01, 1.0, 1.0, f64::INFINITY).is_err());
+        assert!(Plate::from_density(1.0, 0.5, 0.012, 7850.0).is_err());
+        // a tenth of the shorter edge is still a plate
+        assert!(Plate::new(0.05, 0.5, 2.0, 1.0).is_ok());
     }
 }
