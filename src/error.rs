@@ -194,6 +194,22 @@ pub enum TableError {
         /// Node tilt angle, degrees.
         gamma_deg: f64,
     },
+    /// A value outside what a flat plate's coefficients can be.
+    #[error("`{column}` = {value} at epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg (line {line}) is outside {allowed}")]
+    OutOfRange {
+        /// Column name (`c_n` or `h`).
+        column: &'static str,
+        /// The value.
+        value: f64,
+        /// Node angle of attack, degrees.
+        epsilon_deg: f64,
+        /// Node tilt angle, degrees.
+        gamma_deg: f64,
+        /// 1-based line number (0 when not from a file).
+        line: usize,
+        /// The allowed range, in words.
+        allowed: &'static str,
+    },
     /// The same grid node appears twice.
     #[error("duplicate node epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg (line {line})")]
     Duplicate {

@@ -7,6 +7,12 @@ use crate::plate::Plate;
 use glam::DVec3;
 use std::fmt::Write as _;
 
+/// Largest normal-force coefficient a table may hold (3): a flat plate's C_N is about 1.17
+/// face-on and stays below about 2 at any angle and aspect ratio (its stall overshoot); the
+/// bound catches a wrong column or unit, not a plausible measurement. C_N < 0 is refused too:
+/// the force's direction comes from sgn(u_X), C_N(ε) is its magnitude.
+pub const MAX_C_N: f64 = 3.0;
+
 /// The CSV header a table file must start with.
 pub const CSV_HEADER: &str = "epsilon_deg,gamma_deg,c_n,h";
 
@@ -85,7 +91,7 @@ impl CoefficientTable {
     }
 
     fn from_numbered(rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone) -> Result<Self, TableError> {
-        for (_, (e, g, c, h)) in rows.clone() {
+        for (line, (e, g, c, h)) in rows.clone() {
             for (column, value) in [("epsilon_deg", e), ("gamma_deg", g), ("c_n", c), ("h", h)] {
                 if !value.is_finite() {
                     return Err(TableError::NonFinite {
@@ -93,6 +99,21 @@ impl CoefficientTable {
                         value,
                         epsilon_deg: e,
                         gamma_deg: g,
+                    });
+                }
+            }
+            for (column, value, lo, hi, allowed) in [
+                ("c_n", c, 0.0, MAX_C_N, "[0, 3] (MAX_C_N)"),
+                ("h", h, 0.0, 0.5, "[0, 0.5] (centroid to leading edge)"),
+            ] {
+                if !(lo..=hi).contains(&value) {
+                    return Err(TableError::OutOfRange {
+                        column,
+                        value,
+                        epsilon_deg: e,
+                        gamma_deg: g,
+                        line,
+                        allowed,
                     });
                 }
             }
@@ -454,6 +475,26 @@ mod tests {
             }),
             (tiny().replace("0,90,0.1,0.25", "0,90,NaN,0.25"), |e| {
                 matches!(e, NonFinite { column: "c_n", .. })
+            }),
+            (
+                tiny().replace("0,90,0.1,0.25", "0,90,-50,0.25"),
+                |e| matches!(e, OutOfRange { column: "c_n", line: 3, value, .. } if *value == -50.0),
+            ),
+            (tiny().replace("0,90,0.1,0.25", "0,90,3.5,0.25"), |e| {
+                matches!(e, OutOfRange { column: "c_n", .. })
+            }),
+            (tiny().replace("0,90,0.1,0.25", "0,90,0.1,7"), |e| {
+                matches!(
+                    e,
+                    OutOfRange {
+                        column: "h",
+                        line: 3,
+                        ..
+                    }
+                )
+            }),
+            (tiny().replace("0,90,0.1,0.25", "0,90,0.1,-0.01"), |e| {
+                matches!(e, OutOfRange { column: "h", .. })
             }),
             (tiny().replace("0,90,0.1,0.25\n", ""), |e| matches!(e, Hole { .. })),
             (tiny() + "90,90,1.0,0\n", |e| matches!(e, Duplicate { line: 6, .. })),
