@@ -182,3 +182,28 @@ impl Impact {
         self.contact.angular_velocity
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kinetic_energy_by_hand() {
+        // roof sheathing, m = 21.9456 kg; v = (3, 4, 0) m/s: ½ m 25 = 274.32 J.
+        // ω = (1, 2, 0.5) rad/s with I_X = m(1.44 + 5.76)/12, I_Y = m(0.00016129 + 5.76)/12,
+        // I_Z = m(0.00016129 + 1.44)/12 = (13.1674, 10.5342, 2.6338) kg m²:
+        // ½ (I_X + 4 I_Y + 0.25 I_Z) = ½ (13.1674 + 42.1367 + 0.6584) = 27.981 J
+        let m: f64 = 21.9456;
+        let (ix, iy, iz) = (m * 7.2 / 12.0, m * 5.76016129 / 12.0, m * 1.44016129 / 12.0);
+        let k = KineticEnergy::of(
+            &Plate::roof_sheathing(),
+            DVec3::new(3.0, 4.0, 0.0),
+            DVec3::new(1.0, 2.0, 0.5),
+        );
+        assert!((k.translational - 274.32).abs() < 1e-10, "{}", k.translational);
+        let rot = 0.5 * (ix + 4.0 * iy + 0.25 * iz);
+        assert!((rot - 27.981).abs() < 1e-3, "{rot}");
+        assert!((k.rotational - rot).abs() < 1e-10, "{}", k.rotational);
+        assert!((k.total() - (274.32 + rot)).abs() < 1e-10);
+    }
+}

@@ -205,6 +205,19 @@ mod tests {
     use super::*;
 
     #[test]
+    fn exceedance_by_hand() {
+        // 4 hits with values 1, 2, 3, 4 among 10 flights: above 2.5 are 2 of them, so
+        // P(> 2.5 | hit) = 2/4 and P(hit and > 2.5) per flight = 2/10; above 4 none; above 0 all
+        let e = exceedance([1.0, 2.0, 3.0, 4.0].into_iter(), 10, &[2.5, 4.0, 0.0]);
+        assert_eq!((e[0].given_hit, e[0].per_flight), (0.5, 0.2));
+        assert_eq!((e[1].given_hit, e[1].per_flight), (0.0, 0.0));
+        assert_eq!((e[2].given_hit, e[2].per_flight), (1.0, 0.4));
+        // no hits: conditional undefined, per flight zero
+        let none = exceedance(std::iter::empty(), 10, &[1.0]);
+        assert!(none[0].given_hit.is_nan() && none[0].per_flight == 0.0);
+    }
+
+    #[test]
     fn wilson_by_hand() {
         // k = 10, n = 100, z = 1.96: centre = (0.1 + 0.019208)/1.038416 = 0.114796,
         // half = 1.96/1.038416 · √(0.0009 + 0.00009604) = 0.059575 → (0.0552, 0.1744)

@@ -32,11 +32,46 @@ fn free_fall_matches_closed_form_with_impact_inside_the_step() {
         assert!((imp.velocity().y - (v0.y - g * t_star)).abs() < 1e-10);
         // a step boundary is not where it landed
         assert!((imp.time() / h).fract() > 1e-6);
+        // the risk outputs by value: the closed-form impact velocity, m = 21.9456 kg
+        let v_star = DVec3::new(v0.x, v0.y - g * t_star, v0.z);
+        let m = 600.0 * 0.0127 * 1.2 * 2.4;
+        assert_relative_eq!(imp.speed, v_star.length(), max_relative = 1e-11);
+        assert_relative_eq!(imp.momentum, m * v_star.length(), max_relative = 1e-11);
         assert_relative_eq!(
             imp.kinetic_energy.translational,
-            0.5 * Plate::roof_sheathing().mass() * imp.velocity().length_squared(),
-            max_relative = 1e-14
+            0.5 * m * v_star.length_squared(),
+            max_relative = 1e-11
         );
+        // no torque in vacuum: the plate never turns
+        assert_eq!(imp.kinetic_energy.rotational, 0.0);
+        assert_relative_eq!(
+            imp.kinetic_energy.total(),
+            0.5 * m * v_star.length_squared(),
+            max_relative = 1e-11
+        );
+    }
+}
+
+#[test]
+fn monte_carlo_outcomes_carry_the_closed_form_momentum_and_energy() {
+    // vacuum drop from rest at 10 m: every flight lands at √(2 g y₀) whatever V_H
+    let sc = windborne::scenario::Scenario {
+        initial_state: RigidState::at_rest(DVec3::new(0.0, 10.0, 0.0), DQuat::from_rotation_x(0.3)),
+        environment: Environment::vacuum(),
+        ..Default::default()
+    };
+    let run = windborne::montecarlo::MonteCarlo::builder(sc)
+        .flights(5)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    let (m, v) = (600.0 * 0.0127 * 1.2 * 2.4, (2.0f64 * 9.81 * 10.0).sqrt());
+    for o in &run.outcomes {
+        assert_relative_eq!(o.momentum, m * v, max_relative = 1e-11);
+        assert_relative_eq!(o.kinetic_energy.translational, 0.5 * m * v * v, max_relative = 1e-11);
+        assert_eq!(o.kinetic_energy.rotational, 0.0);
+        assert_relative_eq!(o.v_mag, v / 40.0, max_relative = 1e-11);
     }
 }
 
