@@ -1,5 +1,5 @@
-//! The crate's structure: no import cycle between its top-level modules, and no source file
-//! above 600 lines. Reads `src/` as text: an import is a `crate::<module>` path outside
+//! The crate's structure: no import cycle between its top-level modules, and no Rust file
+//! (library, examples, tests, benches) above 600 lines. Reads `src/` as text: an import is a `crate::<module>` path outside
 //! comments and outside test modules and files.
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -135,9 +135,12 @@ fn no_import_cycle_between_top_level_modules() {
 
 #[test]
 fn no_source_file_above_600_lines() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
-    rust_files(&src, &mut files);
+    for dir in ["src", "examples", "tests", "benches"] {
+        rust_files(&root.join(dir), &mut files);
+    }
+    assert!(files.len() > 50, "read {} files", files.len());
     let long: Vec<(String, usize)> = files
         .iter()
         .map(|f| {
