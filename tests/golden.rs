@@ -53,3 +53,86 @@ fn first_outcomes_digest_is_pinned() {
         "results for seed 2010 changed: a breaking change (see CHANGELOG.md)"
     );
 }
+
+fn momentum_energy_digest(direction: f64) -> u64 {
+    let run = MonteCarlo::builder(kordi_paper_scenario(direction).unwrap())
+        .flights(64)
+        .seed(2010)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
+    fnv1a(run.outcomes.iter().flat_map(|o| {
+        [
+            o.momentum,
+            o.kinetic_energy.translational,
+            o.kinetic_energy.rotational,
+            o.v_mag,
+        ]
+        .map(f64::to_bits)
+    }))
+}
+
+/// The risk outputs (momentum, translational and rotational energy, V̄_mag) of the same
+/// flights, pinned apart so that the first digest stays comparable with earlier versions.
+#[test]
+#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+fn risk_outputs_digest_is_pinned() {
+    let got = [momentum_energy_digest(0.0), momentum_energy_digest(30.0)];
+    eprintln!("risk digests: {:#018x} {:#018x}", got[0], got[1]);
+    assert_eq!(
+        got,
+        [0xe138_0833_e297_8900, 0xc6dd_534f_cc7f_5a53],
+        "risk outputs for seed 2010 changed: a breaking change (see CHANGELOG.md)"
+    );
+}
+
+/// One deterministic flight (no RNG; on the path only the crate's own atan2 and exponential,
+/// IEEE arithmetic and square roots — and one libm call, the plate diagonal's `f64::hypot`,
+/// which libms need not round alike), started from a state given by its bits, pinned on
+/// every platform. A platform where this fails shows a libm dependence (most likely that
+/// `hypot`) that the crate's reproducibility claim must then name.
+#[test]
+fn deterministic_flight_bits_are_the_same_on_every_platform() {
+    use windborne::prelude::*;
+    // the 0° Kordi start, R_y(0)(0.60, 7.56, 3.70) and q_z(71.6°) as `start_state(0)` gives
+    // it here (its sin and cos come from libm, so the test takes their bits instead)
+    let start = RigidState::at_rest(
+        glam::DVec3::new(0.6, 7.56, 3.7),
+        glam::DQuat::from_xyzw(
+            0.0,
+            0.0,
+            f64::from_bits(0x3FE2_B7F9_2873_A83E),
+            f64::from_bits(0x3FE9_F43C_1C30_E58E),
+        ),
+    );
+    let mut sim = Simulation::builder()
+        .initial_state(start)
+        .wind_speed(56.0)
+        .time_step(0.05)
+        .build()
+        .unwrap();
+    let imp = sim.run_to_impact().unwrap();
+    let p = imp.position();
+    let v = imp.velocity();
+    let bits = fnv1a(
+        [
+            imp.time(),
+            p.x,
+            p.y,
+            p.z,
+            v.x,
+            v.y,
+            v.z,
+            imp.momentum,
+            imp.kinetic_energy.translational,
+            imp.kinetic_energy.rotational,
+        ]
+        .map(f64::to_bits)
+        .into_iter(),
+    );
+    eprintln!("flight: t = {}, x = {}, digest {bits:#018x}", imp.time(), p.x);
+    // the flight is the §9 reference flight to RK4's accuracy at h = 0.05 s
+    assert!((p.x - 78.1702).abs() < 0.02 * 78.17, "{}", p.x);
+    assert_eq!(bits, 0x98d7_99c7_829c_30fe, "the deterministic flight's bits changed");
+}
