@@ -57,14 +57,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let target = source.with_centre(DVec3::new(gap - min_x, 0.0, 0.0))?;
         let mut scenario = kordi_scenario(dir)?;
         scenario.buildings = vec![source, target.clone()];
-        let run = MonteCarlo::builder(scenario)
+        let run = MonteCarlo::builder(scenario.clone())
             .flights(flights)
             .seed(seed)
             .build()?
             .run()?;
         let t = run.summary.totals().tally;
-        let back = TargetHits::building(&run, 0);
-        let hits = TargetHits::building(&run, 1);
+        let back = TargetHits::building(&scenario, &run, 0)?;
+        let hits = TargetHits::building(&scenario, &run, 1)?;
         println!(
             "\nθ_w = {dir}°: target house centred at x = {:.2} m (upwind wall {gap} m downstream), {flights} flights",
             target.centre().x

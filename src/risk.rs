@@ -5,8 +5,10 @@
 //! Probabilities are per flight attempted: the denominator is every flight of the run,
 //! including failed ones (which hit nothing and are reported in the run's tally).
 
+use crate::error::{Error, Result};
 use crate::impact::Surface;
 use crate::montecarlo::{FlightOutcome, MonteCarloRun};
+use crate::scenario::Scenario;
 use crate::targets::Face;
 
 /// Wilson score interval for a binomial proportion k/n at normal quantile `z`
@@ -110,6 +112,18 @@ pub struct TargetImpact {
     pub incidence_angle: f64,
 }
 
+fn check_index(name: &'static str, index: usize, count: usize) -> Result<()> {
+    if index < count {
+        Ok(())
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value: index as f64,
+            reason: "no target with this index in the scenario",
+        })
+    }
+}
+
 fn exceedance(values: impl Iterator<Item = f64> + Clone, flights: u64, levels: &[f64]) -> Vec<Exceedance> {
     let hits = values.clone().count() as f64;
     levels
@@ -135,8 +149,14 @@ impl TargetHits {
         }
     }
 
-    /// Contacts of the flights of `run` with building `building`.
-    pub fn building(run: &MonteCarloRun, building: usize) -> Self {
+    /// Contacts of the flights of `run` (flown from `scenario`) with the scenario's building
+    /// `building`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `building` when the scenario has no such building
+    /// (an index that silently gave 0 hits before).
+    pub fn building(scenario: &Scenario, run: &MonteCarloRun, building: usize) -> Result<Self> {
+        check_index("building", building, scenario.buildings.len())?;
         let impacts = run
             .outcomes
             .iter()
@@ -152,12 +172,18 @@ impl TargetHits {
                 _ => None,
             })
             .collect();
-        Self::new(Target::Building(building), run, impacts)
+        Ok(Self::new(Target::Building(building), run, impacts))
     }
 
-    /// The first inbound pass of each flight of `run` through facade `facade`; `mass` is the
-    /// plate mass (kg) for momentum m|v| and translational energy at the pass.
-    pub fn facade(run: &MonteCarloRun, facade: usize, mass: f64) -> Self {
+    /// The first inbound pass of each flight of `run` (flown from `scenario`) through the
+    /// scenario's facade `facade`, with momentum m|v| and translational energy from the
+    /// scenario's plate mass.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `facade` when the scenario has no such facade.
+    pub fn facade(scenario: &Scenario, run: &MonteCarloRun, facade: usize) -> Result<Self> {
+        check_index("facade", facade, scenario.facades.len())?;
+        let mass = scenario.plate.mass();
         let impacts = run
             .outcomes
             .iter()
@@ -174,7 +200,7 @@ impl TargetHits {
                 })
             })
             .collect();
-        Self::new(Target::Facade(facade), run, impacts)
+        Ok(Self::new(Target::Facade(facade), run, impacts))
     }
 
     /// Momentum exceedance at `levels` (kg m/s).

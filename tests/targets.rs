@@ -182,8 +182,15 @@ fn wide_wall_is_always_hit_far_wall_never() {
         .unwrap()
         .run()
         .unwrap();
-    let hits = TargetHits::building(&run, 0);
+    let hits = TargetHits::building(&sc, &run, 0).unwrap();
     assert_eq!(hits.hit.hits, 300);
+    // an index the scenario does not have is an error, not 0 hits
+    let e = TargetHits::building(&sc, &run, 1).unwrap_err();
+    assert!(
+        matches!(e, windborne::Error::InvalidParameter { name: "building", .. }),
+        "{e}"
+    );
+    assert!(TargetHits::facade(&sc, &run, 0).is_err());
     assert_eq!(hits.hit.probability, 1.0);
     assert_eq!(run.summary.totals().tally.building_contacts, 300);
     assert!(hits.hit.interval95.0 > 0.98);
@@ -191,28 +198,28 @@ fn wide_wall_is_always_hit_far_wall_never() {
     let ex = hits.momentum_exceedance(&[0.0, 1e9]);
     assert_eq!((ex[0].given_hit, ex[1].given_hit), (1.0, 0.0));
     sc.buildings = vec![Building::new(DVec3::new(5000.0, 0.0, 0.0), 4.0, 20.0, 0.0, 5.0, 5.0).unwrap()];
-    let run = MonteCarlo::builder(sc)
+    let run = MonteCarlo::builder(sc.clone())
         .flights(300)
         .seed(4)
         .build()
         .unwrap()
         .run()
         .unwrap();
-    assert_eq!(TargetHits::building(&run, 0).hit.hits, 0);
+    assert_eq!(TargetHits::building(&sc, &run, 0).unwrap().hit.hits, 0);
 }
 
 #[test]
 fn facade_probabilities_from_a_run() {
     let mut sc = kordi_paper_scenario(0.0).unwrap();
     sc.facades = vec![Facade::new(DVec3::new(20.0, -1000.0, 0.0), 1e4, 1e4, 0.0).unwrap()];
-    let run = MonteCarlo::builder(sc)
+    let run = MonteCarlo::builder(sc.clone())
         .flights(200)
         .seed(2)
         .build()
         .unwrap()
         .run()
         .unwrap();
-    let f = TargetHits::facade(&run, 0, Plate::roof_sheathing().mass());
+    let f = TargetHits::facade(&sc, &run, 0).unwrap();
     // the unbounded plane x = 20 is crossed exactly when the x = 20 m recording plane is
     let crossed = run
         .outcomes
@@ -282,18 +289,36 @@ fn source_building_as_target_catches_panels_falling_back() {
     // At 90° (wind along the ridge) Kordi et al. saw panels land back on the roof.
     let mut sc = kordi_paper_scenario(90.0).unwrap();
     sc.buildings = vec![Building::kordi(90f64.to_radians())];
-    let run = MonteCarlo::builder(sc)
+    let run = MonteCarlo::builder(sc.clone())
         .flights(300)
         .seed(9)
         .build()
         .unwrap()
         .run()
         .unwrap();
-    let hits = TargetHits::building(&run, 0);
+    let hits = TargetHits::building(&sc, &run, 0).unwrap();
     eprintln!(
         "90°: {} of 300 end on the source building: {:?}",
         hits.hit.hits,
         hits.face_counts()
     );
     assert_eq!(hits.hit.hits, run.summary.totals().tally.building_contacts);
+    // checked against the outcomes one by one, not only against the tally: at 90° a good part
+    // of the panels come down on their own roof, every contact lies on the building's
+    // surface, on a roof face, and carries the outcome's own momentum
+    let building = &sc.buildings[0];
+    let on_it: Vec<_> = run.outcomes.iter().filter(|o| !o.surface.is_ground()).collect();
+    assert_eq!(hits.hit.hits as usize, on_it.len());
+    assert!(on_it.len() > 30, "{} contacts", on_it.len());
+    for (hit, o) in hits.impacts.iter().zip(&on_it) {
+        assert_eq!(hit.index, o.index);
+        assert!(building.signed_distance(o.landing).abs() < 1e-6, "{:?}", o.landing);
+        assert!(
+            matches!(hit.face, Some(Face::RoofMinusU | Face::RoofPlusU)),
+            "{:?}",
+            hit.face
+        );
+        let m = sc.plate.mass() * o.impact_velocity.length();
+        assert!((hit.momentum - m).abs() < 1e-9 * m);
+    }
 }
