@@ -21,6 +21,17 @@ pub enum Error {
         /// What the parameter must satisfy.
         reason: &'static str,
     },
+    /// The time step is too large for the plate in this wind: RK4 goes unstable (see
+    /// [`crate::simulation::max_time_step`]).
+    #[error("time step h = {time_step} s exceeds the stable limit {limit} s for this plate at {speed} m/s (the aerodynamic time scale m/(ρ_a A U); see docs/MODEL.md §2)")]
+    TimeStepTooLarge {
+        /// The step, s.
+        time_step: f64,
+        /// The largest step allowed, s.
+        limit: f64,
+        /// The speed U the limit was computed for, m/s.
+        speed: f64,
+    },
     /// A required builder input was not given.
     #[error("missing required parameter `{name}`")]
     Missing {

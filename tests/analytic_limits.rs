@@ -138,3 +138,47 @@ fn torque_free_tumbling_conserves_angular_momentum_and_energy() {
     }
     assert!(flipped, "the intermediate-axis spin should flip within 10 s");
 }
+
+/// The evidence behind `simulation::max_time_step`, with the stepper itself (the builder
+/// refuses these steps): the 0° Kordi flight at 56 m/s (τ_a = 0.111 s), flown by RK4 until
+/// it drops below y = 0, against h = 0.0005 s. Within 1 % at 0.45 τ_a (the paper's
+/// h = 0.05 s), wrong by far more than any modelling choice at 1.8 τ_a (RK4's linear
+/// stability bound for quadratic drag is 1.39 τ_a).
+#[test]
+fn rk4_beyond_the_step_limit_goes_wrong() {
+    use windborne::aero::AnalyticPlate;
+    use windborne::dynamics::FlightModel;
+    use windborne::stepper::rk4_step;
+    let model = FlightModel::new(
+        Plate::roof_sheathing(),
+        Environment::default(),
+        AeroOptions::default(),
+        AnalyticPlate::default(),
+    );
+    let wind = DVec3::new(56.0, 0.0, 0.0);
+    let land = |h: f64| -> Option<f64> {
+        let mut s = windborne::scenario::start_state(0.0);
+        for n in 0..100_000 {
+            let next = rk4_step(&model, &s, n as f64 * h, h, |_, _, _, _| wind);
+            if !next.position.is_finite() {
+                return None;
+            }
+            if next.position.y <= 0.0 {
+                // linear interpolation between the two states is enough for this evidence
+                let f = s.position.y / (s.position.y - next.position.y);
+                return Some(s.position.x + f * (next.position.x - s.position.x));
+            }
+            s = next;
+        }
+        None
+    };
+    let tau = 21.9456 / (1.225 * 2.88 * 56.0);
+    let x_ref = land(0.0005).unwrap();
+    let err = |h: f64| land(h).map(|x| (x - x_ref) / x_ref);
+    let fine = err(0.45 * tau).unwrap();
+    assert!(fine.abs() < 0.01, "{fine}");
+    // (None: diverged, which is as bad)
+    if let Some(e) = err(1.8 * tau) {
+        assert!(e.abs() > 0.2, "{e}");
+    }
+}

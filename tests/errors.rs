@@ -253,3 +253,56 @@ fn inputs_that_would_hang_or_flip_the_physics_are_refused() {
         "{e}"
     );
 }
+
+#[test]
+fn a_step_above_the_plates_aerodynamic_time_scale_is_refused() {
+    use windborne::simulation::max_time_step;
+    // τ_a = m/(ρ A U) = 21.9456/(1.225 · 2.88 · 56) = 0.11111 s for the roof panel at 56 m/s
+    let tau = 21.9456 / (1.225 * 2.88 * 56.0);
+    let plate = Plate::roof_sheathing();
+    let (limit, speed) = max_time_step(&plate, &Environment::default(), 56.0);
+    assert!((limit - tau).abs() < 1e-12 && speed == 56.0, "{limit}");
+    // in still air the scale is the face-on terminal speed √(2 m g/(ρ A 1.17)) = 10.21 m/s
+    let v_t = (2.0f64 * 21.9456 * 9.81 / (1.225 * 2.88 * 1.17)).sqrt();
+    let (still, s) = max_time_step(&plate, &Environment::default(), 0.0);
+    assert!((s - v_t).abs() < 1e-9 && (still - 21.9456 / (1.225 * 2.88 * v_t)).abs() < 1e-12);
+    assert_eq!(max_time_step(&plate, &Environment::vacuum(), 56.0).0, f64::INFINITY);
+    // the cases: h = 0.2 s (x = 137.5 m instead of 78), 1 s (upwind), 100 s
+    let start = windborne::scenario::start_state(0.0);
+    for h in [0.2, 1.0, 100.0] {
+        let e = Simulation::builder()
+            .initial_state(start)
+            .wind_speed(56.0)
+            .time_step(h)
+            .time_limit(1000.0)
+            .build()
+            .unwrap_err();
+        assert!(
+            matches!(e, Error::TimeStepTooLarge { time_step, limit, .. } if time_step == h && (limit - tau).abs() < 1e-12),
+            "{e}"
+        );
+    }
+    // the paper's step, and steps up to the limit, are fine
+    for h in [0.05, 0.1, 0.111] {
+        let mut sim = Simulation::builder()
+            .initial_state(start)
+            .wind_speed(56.0)
+            .time_step(h)
+            .build()
+            .unwrap();
+        let x = sim.run_to_impact().unwrap().position().x;
+        assert!((x - 78.17).abs() < 0.05 * 78.17, "h = {h}: x = {x}");
+    }
+    // in a Monte Carlo run each such flight is a counted failure, never a wrong landing
+    let mut sc = windborne::scenario::kordi_paper_scenario(0.0).unwrap();
+    sc.time_step = 0.2;
+    let t = windborne::montecarlo::MonteCarlo::builder(sc)
+        .flights(50)
+        .build()
+        .unwrap()
+        .run_summary()
+        .unwrap()
+        .totals()
+        .tally;
+    assert_eq!((t.time_step_too_large, t.landed, t.failed()), (50, 0, 50));
+}

@@ -224,7 +224,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
             flight_wind_ratio: self.scenario.flight_wind_ratio,
         };
         sim.restart(self.scenario.initial_state, wind, rng)
-            .map_err(|_| (FailureKind::InvalidWindSpeed, v_h))?;
+            .map_err(|e| match e {
+                Error::TimeStepTooLarge { .. } => (FailureKind::TimeStepTooLarge, v_h),
+                _ => (FailureKind::InvalidWindSpeed, v_h),
+            })?;
         Ok(v_h)
     }
 

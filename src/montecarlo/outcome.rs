@@ -15,6 +15,9 @@ pub enum FailureKind {
     NonFinite,
     /// The sampled V_H was not finite and > 0.
     InvalidWindSpeed,
+    /// The time step exceeds the stable limit for the flight's wind
+    /// ([`Error::TimeStepTooLarge`](crate::Error::TimeStepTooLarge)).
+    TimeStepTooLarge,
 }
 
 /// A failed flight, kept with its reason (never dropped silently).

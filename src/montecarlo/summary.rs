@@ -22,6 +22,9 @@ pub struct Tally {
     pub non_finite: u64,
     /// Failures: sampled V_H not finite and > 0.
     pub invalid_wind_speed: u64,
+    /// Failures: the time step is above the stable limit for the flight's wind.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub time_step_too_large: u64,
 }
 
 impl Tally {
@@ -32,10 +35,11 @@ impl Tally {
         self.time_limit += o.time_limit;
         self.non_finite += o.non_finite;
         self.invalid_wind_speed += o.invalid_wind_speed;
+        self.time_step_too_large += o.time_step_too_large;
     }
     /// All failures.
     pub fn failed(&self) -> u64 {
-        self.time_limit + self.non_finite + self.invalid_wind_speed
+        self.time_limit + self.non_finite + self.invalid_wind_speed + self.time_step_too_large
     }
     /// Flights that ended on the ground (the ones the landing statistics cover).
     pub fn ground_landings(&self) -> u64 {
@@ -177,6 +181,7 @@ impl ChunkSummary {
             FailureKind::TimeLimit => self.tally.time_limit += 1,
             FailureKind::NonFinite => self.tally.non_finite += 1,
             FailureKind::InvalidWindSpeed => self.tally.invalid_wind_speed += 1,
+            FailureKind::TimeStepTooLarge => self.tally.time_step_too_large += 1,
         }
     }
 }

@@ -2,11 +2,13 @@
 
 use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::dynamics::{ExternalLoad, FlightModel};
+use crate::environment::Environment;
 use crate::error::{finite, finite_vec, Error, Result};
 use crate::events::{first_root, HermiteSegment};
 use crate::gust::{GustModel, NoGust, StageClock};
 use crate::impact::{Contact, Impact, PlaneCrossing, Surface};
 use crate::lanes::Pack;
+use crate::plate::Plate;
 use crate::rng::FlightRng;
 use crate::state::RigidState;
 use crate::stepper::{rk4_step, rk4_step_lanes, rk4_step_loaded};
@@ -19,6 +21,37 @@ use std::sync::Arc;
 pub const DEFAULT_TIME_STEP: f64 = 0.05;
 /// Default simulated-time limit, s.
 pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
+/// The largest time step the crate accepts, as a multiple of the plate's aerodynamic time
+/// scale τ_a = m/(ρ_a A U) (see [`max_time_step`]).
+pub const MAX_STEP_OVER_TAU: f64 = 1.0;
+
+/// Face-on normal-force coefficient used for the still-air speed scale of [`max_time_step`].
+const C_N90: f64 = 1.17;
+
+/// The largest time step (s) for `plate` in air of density ρ_a (`environment`) with the
+/// reference wind speed `wind_speed` = r V_H (m/s), and the speed U it was computed for:
+/// ([`MAX_STEP_OVER_TAU`] · τ_a, U), with
+/// τ_a = m/(ρ_a A U) the time in which quadratic drag at speed U changes the plate's
+/// velocity by U, and U the larger of the wind speed and the face-on terminal speed
+/// √(2 m g/(ρ_a A C_N90)) (the relative speed of a plate falling in still air).
+/// `f64::INFINITY` without air.
+///
+/// Why: linearised, quadratic drag relaxes the relative velocity at the rate λ = 2/τ_a, and
+/// classical RK4 is unstable for h λ > 2.785, i.e. h > 1.39 τ_a. Measured on the Kordi
+/// flights (no gusts; landing x against h = 0.0005 s; 0°/56 m/s, 30°/41 m/s, 0°/100 m/s,
+/// 30°/80 m/s): |error| ≤ 0.4 % for h ≤ 0.5 τ_a, 1–6 % between 0.6 and 1.35 τ_a, and
+/// +67 % to +76 %, NaN or a landing upwind from 1.6 τ_a on. The paper's h = 0.05 s is 0.45 τ_a
+/// at 56 m/s; the limit (1.0 τ_a) leaves a margin below the instability.
+pub fn max_time_step(plate: &Plate, environment: &Environment, wind_speed: f64) -> (f64, f64) {
+    let (rho, area, m) = (environment.air_density, plate.area(), plate.mass());
+    if rho <= 0.0 {
+        return (f64::INFINITY, wind_speed.abs());
+    }
+    let terminal = (2.0 * m * environment.gravity / (rho * area * C_N90)).sqrt();
+    let speed = wind_speed.abs().max(terminal);
+    (MAX_STEP_OVER_TAU * m / (rho * area * speed), speed)
+}
+
 /// Largest number of steps a flight may take, `time_limit / time_step` (10⁸): the builder
 /// refuses a smaller step or a longer limit, so that no input can hang a flight (at
 /// 0.1–0.2 µs per step, 10⁸ steps are 10–20 s of one core). The paper's flights take about
@@ -180,6 +213,14 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             });
         }
         check_outside(&self.buildings, initial.position)?;
+        let (limit, speed) = max_time_step(self.model.plate(), self.model.environment(), wind.u_x());
+        if self.h > limit {
+            return Err(Error::TimeStepTooLarge {
+                time_step: self.h,
+                limit,
+                speed,
+            });
+        }
         if let Some(r) = rng {
             self.rng = r;
         }
