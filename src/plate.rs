@@ -61,7 +61,7 @@ impl Plate {
     /// (kg), in that order.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming the argument: a
+    /// [`Error::InvalidParameter`] naming the argument: a
     /// value that is not finite and > 0, or a thickness above [`MAX_THICKNESS_RATIO`] of the
     /// shorter edge — the model is a thin plate (normal force only), and a thick `l_x` is
     /// almost always the arguments in the wrong order (length, width, thickness).
