@@ -91,6 +91,7 @@ proptest! {
         let _ = RoofPressureMap::from_csv(&junk);
     }
 
+    #[cfg(feature = "serde")]
     #[test]
     fn scenario_json_never_panics(at in 0usize..3000, with in any::<u8>(), cut in 0usize..8, value in awkward()) {
         let sc = windborne::scenario::kordi_scenario(30.0).unwrap();
