@@ -146,7 +146,29 @@ fn lin_letchford_holmes_points_from_a_run() {
         .flat_map(|o| SpeedPoint::of_flight(o, &plate, 1.225, 9.81, 1.0, sc.initial_state.position.x))
         .collect();
     assert!(pts.len() >= 100);
-    assert!(pts
-        .iter()
-        .all(|p| p.k_x_star > 0.0 && p.u_over_u > 0.0 && p.u_over_u < 1.6));
+    // by value: K x* = (ρ U² A/(2 m g)) (g x'/U²) = ρ A x'/(2 m), whatever U, with x' the travel
+    // from the release point; u/U = √(v_x² + v_z²)/V_H (r = 1). Points come per flight: its
+    // plane crossings in order, then its landing.
+    let kx = |x: f64| 1.225 * 2.88 * (x - 0.6) / (2.0 * 21.9456);
+    let mut k = 0;
+    for o in &run.outcomes {
+        for (x, v) in o
+            .crossings
+            .iter()
+            .map(|c| (c.position.x, c.velocity))
+            .chain(std::iter::once((o.landing.x, o.impact_velocity)))
+        {
+            let p = pts[k];
+            assert!(
+                (p.k_x_star - kx(x)).abs() < 1e-12 * kx(x).abs().max(1.0),
+                "{p:?} at x = {x}"
+            );
+            let u = (v.x * v.x + v.z * v.z).sqrt() / o.wind_speed;
+            assert!((p.u_over_u - u).abs() < 1e-12, "{p:?}");
+            k += 1;
+        }
+    }
+    assert_eq!(k, pts.len());
+    // the plane at x = 20 m is K x* = 1.225 · 2.88 · 19.4/(2 · 21.9456) = 1.5594 for every flight
+    assert!(pts.iter().any(|p| (p.k_x_star - 1.5594).abs() < 1e-4));
 }
