@@ -203,6 +203,27 @@ impl CoefficientTable {
 
     /// Parses CSV text: header `epsilon_deg,gamma_deg,c_n,h`, then one row per node.
     /// Blank lines and lines starting with `#` are ignored.
+    ///
+    /// # Errors
+    /// [`TableError`] naming the line, node or value: a wrong header, a malformed row, a
+    /// non-finite or impossible value (C_N outside [0, [`MAX_C_N`]], h outside [0, 0.5]), a
+    /// duplicate node, a hole, too few nodes, an axis not covering [0, 90]°.
+    ///
+    /// # Examples
+    /// ```
+    /// use windborne::aero::{CoefficientModel, CoefficientTable};
+    ///
+    /// let csv = "epsilon_deg,gamma_deg,c_n,h
+    /// 0,0,0,0.25
+    /// 0,90,0,0.25
+    /// 90,0,1.17,0
+    /// 90,90,1.17,0";
+    /// let table = CoefficientTable::from_csv_str(csv)?;
+    /// let c = table.coefficients(std::f64::consts::FRAC_PI_4, 0.3, 2.0);
+    /// assert!((c.normal - 0.585).abs() < 1e-12); // bilinear: half-way in ε
+    /// assert!(CoefficientTable::from_csv_str(&csv.replace("1.17,0\n", "-50,0\n")).is_err());
+    /// # Ok::<(), windborne::TableError>(())
+    /// ```
     pub fn from_csv_str(text: &str) -> Result<Self, TableError> {
         let mut lines = text
             .lines()
@@ -246,6 +267,10 @@ impl CoefficientTable {
     }
 
     /// Reads a CSV file (see [`from_csv_str`](Self::from_csv_str)).
+    ///
+    /// # Errors
+    /// [`TableError::Io`] naming the path, or the errors of
+    /// [`from_csv_str`](Self::from_csv_str).
     pub fn from_csv_path(path: impl AsRef<std::path::Path>) -> Result<Self, TableError> {
         let p = path.as_ref();
         let text = std::fs::read_to_string(p).map_err(|e| TableError::Io {

@@ -166,6 +166,11 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
     }
 
     /// Validates everything and returns the engine.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `flights`, `chunk_size` or `threads` when 0, or the
+    /// scenario's or the wind-speed sampler's bad input; `Lanes::Four` on a CPU without
+    /// AVX2; any error of building the scenario's [`Simulation`](crate::simulation::Simulation).
     pub fn build(self) -> Result<MonteCarlo<C, W>> {
         let mut m = self.inner;
         m.lane_count = m.lanes.resolve()?;

@@ -65,6 +65,22 @@ type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
 pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
 
 /// A configured Monte Carlo run. Build with [`MonteCarlo::builder`].
+///
+/// # Examples
+/// The 0° Kordi panel, 2048 flights, summarised without storing them; the same seed gives
+/// the same bits whatever the thread count, and shards cut at a chunk boundary (1024
+/// flights by default) merge to the whole run bit for bit:
+/// ```
+/// use windborne::montecarlo::MonteCarlo;
+/// use windborne::scenario::kordi_scenario;
+///
+/// let mc = MonteCarlo::builder(kordi_scenario(0.0)?).flights(2048).seed(7).build()?;
+/// let all = mc.run_summary()?.totals();
+/// let halves = mc.run_range(0..1024)?.merge(mc.run_range(1024..2048)?)?;
+/// assert_eq!(halves.totals(), all);
+/// println!("X_avg = {:.1} m over {} ground landings", all.landing_x.mean, all.tally.ground_landings());
+/// # Ok::<(), windborne::Error>(())
+/// ```
 pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
     scenario: Scenario,
     flights: u64,
@@ -412,6 +428,11 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
 
     /// Summary of all flights without storing them (memory independent of the flight count
     /// but for one chunk summary per chunk).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] when the thread pool cannot be started, or any error of
+    /// building the scenario's simulation. Failed flights are not errors: they are counted in
+    /// the summary's [`Tally`].
     pub fn run_summary(&self) -> Result<Summary> {
         self.run_range(0..self.flights)
     }
@@ -419,6 +440,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// Summary of the shard `range` of flight indices (any range; indices beyond
     /// `flights()` are valid flights of the same population). Shards merge with
     /// [`Summary::merge`].
+    ///
+    /// # Errors
+    /// As [`run_summary`](Self::run_summary), and [`Error::InvalidParameter`] naming
+    /// `range.end` for an empty range.
     pub fn run_range(&self, range: Range<u64>) -> Result<Summary> {
         let mut summary = Summary::new(self.chunk_size);
         self.drive(
@@ -434,11 +459,17 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     }
 
     /// Every flight with its full outcome, in index order, plus the summary.
+    ///
+    /// # Errors
+    /// As [`run_summary`](Self::run_summary).
     pub fn run(&self) -> Result<MonteCarloRun> {
         self.run_outcomes(0..self.flights)
     }
 
     /// Full outcomes of the shard `range`.
+    ///
+    /// # Errors
+    /// As [`run_range`](Self::run_range).
     pub fn run_outcomes(&self, range: Range<u64>) -> Result<MonteCarloRun> {
         let mut summary = Summary::new(self.chunk_size);
         let (mut outcomes, mut failures) = (Vec::new(), Vec::new());

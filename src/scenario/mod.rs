@@ -97,6 +97,10 @@ impl Default for Scenario {
 
 impl Scenario {
     /// Checks every part; the simulation builder checks the rest when a flight is built.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the first bad part (wind-speed distribution, gust
+    /// model, flight-wind ratio, time step, wind field, surface-pressure load, `flights` = 0).
     pub fn validate(&self) -> Result<()> {
         self.validate_flight_parts()?;
         if self.flights == 0 {
@@ -113,7 +117,26 @@ impl Scenario {
     /// its plate, start, flight-wind ratio, gusts, air, model switches, step, ground, time
     /// limit, planes and targets. The wind speed is the builder's default (0) until
     /// [`Simulation::restart`] gives the flight its V_H (the Monte Carlo engine draws it from
-    /// [`wind_speed`](Self::wind_speed)). Errors: the builder's validation.
+    /// [`wind_speed`](Self::wind_speed)).
+    ///
+    /// # Errors
+    /// Those of [`SimulationBuilder::build`](crate::simulation::SimulationBuilder::build).
+    ///
+    /// # Examples
+    /// ```
+    /// use windborne::aero::AnalyticPlate;
+    /// use windborne::prelude::*;
+    /// use windborne::scenario::kordi_scenario;
+    ///
+    /// // one deterministic flight of the 0° preset, at the Table 1 mean speed and no gusts
+    /// let mut sc = kordi_scenario(0.0)?;
+    /// sc.gust = GustSpec::None;
+    /// let mut sim = sc.simulation(AnalyticPlate::default())?;
+    /// sim.restart(sc.initial_state, MeanWind::new(56.0), windborne::rng::flight_rng(0, 0))?;
+    /// let x = sim.run_to_impact()?.position().x;
+    /// assert!((x - 78.2).abs() < 1.0, "{x}");
+    /// # Ok::<(), windborne::Error>(())
+    /// ```
     pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<GustSpec, C>> {
         Simulation::builder()
             .plate(self.plate)

@@ -179,6 +179,29 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     }
 
     /// Validates every input and builds the simulation at t = 0.
+    ///
+    /// # Errors
+    /// * [`Error::Missing`] without an initial state;
+    /// * [`Error::InvalidParameter`] naming the input that is out of its domain (environment,
+    ///   model switches, wind, field, gust model, time step and limit, ground, planes,
+    ///   targets, the step count `time_limit / time_step` above
+    ///   [`MAX_STEPS`](super::MAX_STEPS));
+    /// * [`Error::StartBelowGround`] or a start inside a building;
+    /// * [`Error::TimeStepTooLarge`] when h exceeds [`max_time_step`](super::max_time_step)
+    ///   for the builder's wind.
+    ///
+    /// # Examples
+    /// ```
+    /// use windborne::prelude::*;
+    ///
+    /// let start = windborne::scenario::start_state(0.0); // the Kordi panel at 0°
+    /// let sim = Simulation::builder().initial_state(start).wind_speed(56.0).build()?;
+    /// assert_eq!(sim.time(), 0.0);
+    /// // a step the plate cannot be integrated with is refused, not flown
+    /// let too_coarse = Simulation::builder().initial_state(start).wind_speed(56.0).time_step(0.5).build();
+    /// assert!(matches!(too_coarse, Err(Error::TimeStepTooLarge { .. })));
+    /// # Ok::<(), windborne::Error>(())
+    /// ```
     pub fn build(self) -> Result<Simulation<G, C>> {
         let Self {
             settings: st,

@@ -84,6 +84,32 @@ pub enum StepEvent {
 ///
 /// The step loop performs no heap allocation; only the final [`Impact`] report allocates
 /// (its crossing list).
+///
+/// # Examples
+/// Step by step, then reuse for a second flight:
+/// ```
+/// use windborne::prelude::*;
+///
+/// let start = windborne::scenario::start_state(0.0);
+/// let mut sim = Simulation::builder()
+///     .initial_state(start)
+///     .wind_speed(56.0)
+///     .record_planes(&[20.0])
+///     .build()?;
+/// let mut crossed = false;
+/// let impact = loop {
+///     match sim.step()? {
+///         StepEvent::Advanced => {}
+///         StepEvent::CrossedPlanes(_) => crossed = true,
+///         StepEvent::Impact(impact) => break impact,
+///     }
+/// };
+/// assert!(crossed && impact.position().x > 20.0);
+/// // the same plate and settings, another wind
+/// sim.restart(start, MeanWind::new(40.0), windborne::rng::flight_rng(0, 1))?;
+/// assert!(sim.run_to_impact()?.position().x < impact.position().x);
+/// # Ok::<(), windborne::Error>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     model: FlightModel<C>,

@@ -176,6 +176,32 @@ pub struct CalibrationResult {
 }
 
 /// Runs the calibration.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming `calibration.parameters` (none, an empty grid or a
+/// non-finite value) or a parameter value the scenario refuses; any error of the Monte Carlo
+/// runs.
+///
+/// # Examples
+/// ```
+/// use windborne::aero::AnalyticPlate;
+/// use windborne::scenario::{kordi_paper_scenario, wind_tunnel_targets};
+/// use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
+///
+/// // the 30° vertical gust factor against the tunnel's landing statistics (a small run)
+/// let cal = calibrate(&Calibration {
+///     scenario: kordi_paper_scenario(30.0)?,
+///     coefficients: AnalyticPlate::default(),
+///     flights: 100,
+///     seed: 1,
+///     parameters: vec![(Parameter::VerticalGust, vec![0.0, 0.25, 0.5])],
+///     targets: TargetStats::from(wind_tunnel_targets(30.0).expect("tabulated")),
+///     refine_halvings: 0,
+/// })?;
+/// assert_eq!(cal.evaluations, 3);
+/// println!("best δ_v = {} (a fitted parameter)", cal.best.values[0]);
+/// # Ok::<(), windborne::Error>(())
+/// ```
 pub fn calibrate<C: CoefficientModel + Clone>(cal: &Calibration<C>) -> Result<CalibrationResult> {
     if cal.parameters.is_empty()
         || cal

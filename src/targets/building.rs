@@ -90,8 +90,24 @@ impl From<Building> for BuildingSpec {
 }
 
 impl Building {
-    /// Validated building. Errors: sizes or heights ≤ 0 or non-finite, NaN centre or heading,
-    /// ridge below eave.
+    /// A building: footprint centre (x, base height, z), width across the ridge, length along
+    /// it, heading (rad, the rotation R_y), eave and ridge heights above the base (m).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `building.*`: sizes or heights ≤ 0 or non-finite,
+    /// a NaN centre or heading, the ridge below the eaves.
+    ///
+    /// # Examples
+    /// ```
+    /// use windborne::glam::DVec3;
+    /// use windborne::targets::Building;
+    ///
+    /// // a 10 × 12 m house 40 m downwind, eaves 3 m, ridge 5 m, ridge along the wind's normal
+    /// let house = Building::new(DVec3::new(40.0, 0.0, 0.0), 10.0, 12.0, 0.0, 3.0, 5.0)?;
+    /// assert!(house.contains(DVec3::new(40.0, 4.9, 0.0)) && !house.contains(DVec3::new(40.0, 5.1, 0.0)));
+    /// assert!(Building::new(DVec3::ZERO, 10.0, 12.0, 0.0, 3.0, 2.0).is_err()); // ridge below eaves
+    /// # Ok::<(), windborne::Error>(())
+    /// ```
     pub fn new(
         centre: DVec3,
         width: f64,
