@@ -68,7 +68,7 @@ impl RigidState {
 }
 
 /// Returns `q` or `-q`, whichever has w ≥ 0 (both encode the same rotation).
-pub fn canonical(q: DQuat) -> DQuat {
+pub(crate) fn canonical(q: DQuat) -> DQuat {
     if q.w < 0.0 {
         -q
     } else {

@@ -1,7 +1,11 @@
 //! Normal force, rotational ΔC_N, centre-of-pressure and damping moments (docs/MODEL.md §4).
 
-use super::coefficients::{lift_slope, lift_slope_lanes, CoefficientModel};
+#[cfg(test)]
+use super::coefficients::lift_slope;
+use super::coefficients::{lift_slope_lanes, CoefficientModel};
+#[cfg(test)]
 use super::flow::FlowAngles;
+#[cfg(test)]
 use super::sgn;
 use crate::environment::{AeroOptions, Environment};
 use crate::lanes::{lane_pick, V3};
@@ -27,7 +31,8 @@ pub struct BodyLoads {
 /// With U̇_p = −ω × U_p, ṡ = (u_Y u̇_Y + u_Z u̇_Z)/s and ε̇ = (s sgn(u_X) u̇_X − |u_X| ṡ)/V²;
 /// zero when s = 0 or V = 0.
 #[inline]
-pub fn epsilon_rate(u_body: DVec3, omega: DVec3) -> f64 {
+#[cfg(test)]
+pub(crate) fn epsilon_rate(u_body: DVec3, omega: DVec3) -> f64 {
     let s = (u_body.y * u_body.y + u_body.z * u_body.z).sqrt();
     let v2 = u_body.length_squared();
     if s == 0.0 || v2 == 0.0 {
@@ -41,7 +46,8 @@ pub fn epsilon_rate(u_body: DVec3, omega: DVec3) -> f64 {
 /// Rotational correction of Eq. 10:
 /// ΔC_N = sgn(ε̇ cos ε) · 2π/(1 + 2/AR) · min(|ε̇ c cos ε / (2V)|, 0.4).
 #[inline]
-pub fn delta_normal_coefficient(flow: &FlowAngles, epsilon_rate: f64) -> f64 {
+#[cfg(test)]
+pub(crate) fn delta_normal_coefficient(flow: &FlowAngles, epsilon_rate: f64) -> f64 {
     if flow.speed == 0.0 {
         return 0.0;
     }
@@ -52,7 +58,8 @@ pub fn delta_normal_coefficient(flow: &FlowAngles, epsilon_rate: f64) -> f64 {
 
 /// Centre of pressure in body axes: r_cp = h c (0, u_Y, u_Z)/s (zero when s = 0), m.
 #[inline]
-pub fn centre_of_pressure(flow: &FlowAngles, h: f64) -> DVec3 {
+#[cfg(test)]
+pub(crate) fn centre_of_pressure(flow: &FlowAngles, h: f64) -> DVec3 {
     if flow.in_plane_speed == 0.0 {
         return DVec3::ZERO;
     }
@@ -63,7 +70,8 @@ pub fn centre_of_pressure(flow: &FlowAngles, h: f64) -> DVec3 {
 /// Damping moment of Eq. 13 about each body axis:
 /// M_D,i = C_DM,i · ½ ρ_a (V + |ω| ℓ_i/2) · A · ℓ_i² · ω_i, N m.
 #[inline(always)]
-pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3, c_dm: DVec3) -> DVec3 {
+#[cfg(test)]
+pub(crate) fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3, c_dm: DVec3) -> DVec3 {
     let l = plate.damping_lengths();
     let w = omega.length();
     let q = 0.5 * air_density * plate.area();
@@ -73,9 +81,9 @@ pub fn damping_moment(plate: &Plate, air_density: f64, speed: f64, omega: DVec3,
 /// All aerodynamic loads for a body-axis relative velocity `u_body` (plate minus air) and
 /// body angular velocity `omega`.
 ///
-/// This is the flight loop's fused form of [`FlowAngles`], [`epsilon_rate`],
-/// [`delta_normal_coefficient`], [`centre_of_pressure`] and [`damping_moment`]: the same
-/// equations, rearranged so that one evaluation needs fewer divisions and square roots
+/// This is the flight loop's fused form of the flow angles ([`FlowAngles`](super::FlowAngles)),
+/// ε̇, ΔC_N, the centre of pressure and the damping moment (docs/MODEL.md §3–4; their
+/// per-equation forms are kept in the crate's tests as the reference): the same equations, rearranged so that one evaluation needs fewer divisions and square roots
 /// (with N = l_Z|u_Y| + l_Y|u_Z| = b s: AR = N²/(A s²), c/s = A/N, and
 /// |ε̇ c cos ε/(2V)| = |P| A s/(2 N V⁴) with P = ε̇ s V² a polynomial in U_p and ω). It agrees
 /// with the composition of those functions to rounding (tested to 1e-12 relative).
