@@ -37,6 +37,7 @@
 //! # Ok::<(), windborne::Error>(())
 //! ```
 #![deny(missing_docs)]
+#![warn(clippy::missing_errors_doc)]
 
 pub mod aero;
 pub mod dynamics;

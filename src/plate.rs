@@ -85,6 +85,10 @@ impl Plate {
     }
 
     /// Plate of given dimensions (m) and material density (kg/m³): m = ρ l_x l_y l_z.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new), and [`Error::InvalidParameter`]
+    /// naming `plate.density` when it is not finite and > 0.
     pub fn from_density(l_x: f64, l_y: f64, l_z: f64, density: f64) -> Result<Self> {
         let density = positive("plate.density", density)?;
         Self::new(l_x, l_y, l_z, density * l_x * l_y * l_z)

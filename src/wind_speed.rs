@@ -22,6 +22,10 @@ pub const GUMBEL_EULER: f64 = 0.57722;
 
 impl Gumbel {
     /// From location u and scale α (α > 0).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `gumbel.location`
+    /// (not finite) or `gumbel.alpha` (not finite and > 0).
     pub fn new(location: f64, alpha: f64) -> Result<Self> {
         Ok(Self {
             location: finite("gumbel.location", location)?,
@@ -29,6 +33,10 @@ impl Gumbel {
         })
     }
     /// From mean μ and standard deviation σ by Eq. 20: α = 1.28255/σ, u = μ − 0.57722/α.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `gumbel.mean` (not
+    /// finite) or `gumbel.std` (not finite and > 0).
     pub fn from_mean_std(mean: f64, std: f64) -> Result<Self> {
         let mean = finite("gumbel.mean", mean)?;
         let alpha = GUMBEL_ALPHA_FACTOR / positive("gumbel.std", std)?;
@@ -64,6 +72,10 @@ pub trait WindSpeedSampler: Send + Sync {
     /// Draws V_H (m/s). A non-positive or non-finite value becomes a counted failure.
     fn sample_speed(&self, rng: &mut FlightRng) -> f64;
     /// Checks the sampler's parameters.
+    ///
+    /// # Errors
+    /// An implementation returns [`Error::InvalidParameter`](crate::Error::InvalidParameter)
+    /// naming its bad parameter; the default accepts everything.
     fn validate(&self) -> Result<()> {
         Ok(())
     }

@@ -86,6 +86,10 @@ impl CoefficientTable {
     ///
     /// Errors: non-finite values, duplicate nodes, holes in the rectangular grid, fewer than
     /// two nodes on an axis, or an axis that does not cover [0, 90].
+    ///
+    /// # Errors
+    /// [`TableError`]: a non-finite or impossible value, a duplicate node, a
+    /// hole, fewer than two nodes on an axis, an axis not covering [0, 90]°.
     pub fn from_nodes(rows: &[(f64, f64, f64, f64)]) -> Result<Self, TableError> {
         Self::from_numbered(rows.iter().map(|&r| (0usize, r)))
     }
@@ -176,6 +180,10 @@ impl CoefficientTable {
 
     /// Samples `model` for `plate` at every node of the grid `epsilon_deg × gamma_deg`
     /// (degrees), passing the plate's AR(γ) to the model.
+    ///
+    /// # Errors
+    /// [`TableError`] when the model's values are not a valid table (see
+    /// [`from_nodes`](Self::from_nodes)).
     pub fn sample<M: CoefficientModel + ?Sized>(
         model: &M,
         plate: &Plate,

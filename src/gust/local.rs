@@ -72,6 +72,10 @@ impl LocalTurbulenceGust {
     }
 
     /// Local gusts with the intensity ratios `ratios`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming the ratio that is not
+    /// finite and ≥ 0.
     pub fn with_ratios(ratios: DVec3) -> Result<Self> {
         let g = Self {
             ratios,

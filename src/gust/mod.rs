@@ -65,6 +65,10 @@ pub trait GustModel {
         self.gust(clock, rng)
     }
     /// Checks the model's parameters; called by the builders.
+    ///
+    /// # Errors
+    /// An implementation returns [`Error::InvalidParameter`](crate::Error::InvalidParameter)
+    /// naming its bad parameter; the default accepts everything.
     fn validate(&self) -> Result<()> {
         Ok(())
     }

@@ -29,6 +29,10 @@ pub struct OuGust {
 
 impl OuGust {
     /// OU gusts with per-component intensity and time scale.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming an intensity (not
+    /// finite and ≥ 0) or a time scale (not finite and > 0).
     pub fn new(intensity: DVec3, time_scale: DVec3) -> Result<Self> {
         let g = Self {
             intensity,
@@ -41,6 +45,9 @@ impl OuGust {
     }
 
     /// Vertical and lateral OU gusts (no longitudinal part) with one time scale.
+    ///
+    /// # Errors
+    /// Those of [`new`](Self::new).
     pub fn vertical_lateral(sigma_v: f64, sigma_w: f64, time_scale: f64) -> Result<Self> {
         Self::new(DVec3::new(0.0, sigma_v, sigma_w), DVec3::splat(time_scale))
     }

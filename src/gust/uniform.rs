@@ -20,6 +20,10 @@ pub struct StagePattern {
 impl StagePattern {
     /// Pattern from a stage mask (stages 1–4) and a step period ≥ 1; the mask must select
     /// at least one stage.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `gust.pattern.mask`
+    /// (no stage draws) or `gust.pattern.period` (0).
     pub fn new(mask: [bool; 4], period: u32) -> Result<Self> {
         let p = Self { mask, period };
         p.validate()?;
@@ -27,6 +31,10 @@ impl StagePattern {
     }
 
     /// Checks period ≥ 1 and a non-empty mask.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `gust.pattern.mask`
+    /// or `gust.pattern.period`.
     pub fn validate(&self) -> Result<()> {
         if self.period == 0 {
             return Err(Error::InvalidParameter {
@@ -139,6 +147,10 @@ pub struct UniformGust {
 
 impl UniformGust {
     /// Uniform gusts with the given bounds and pattern (bounds finite, ≥ 0).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `gust.vertical_max`
+    /// or `gust.lateral_max` (not finite and ≥ 0), or the pattern's bad parameter.
     pub fn new(vertical_max: f64, lateral_max: f64, pattern: StagePattern) -> Result<Self> {
         let g = Self {
             vertical_max,

@@ -255,6 +255,11 @@ impl Summary {
 
     /// Appends the summary of the next shard. Errors unless `next` starts where `self` ends
     /// and both use the same chunk size.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `summary.chunk_size`
+    /// (different chunk sizes) or `summary.range.start` (`next` does not start where `self`
+    /// ends).
     pub fn merge(mut self, next: Summary) -> Result<Summary> {
         if next.chunk_size != self.chunk_size {
             return Err(Error::InvalidParameter {

@@ -211,6 +211,10 @@ pub fn start_state(direction: f64) -> RigidState {
 /// Table values interpolated to `direction_deg` by the rules of docs/MODEL.md §7: mean and std
 /// of U and both gust factors linear in |θ_w|, held at the 60° values beyond 60°; the MC count
 /// is the larger of the two neighbours.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` when it
+/// is not finite.
 pub fn interpolated_row(direction_deg: f64) -> Result<KordiRow> {
     let d = finite("direction_deg", direction_deg)?.abs().min(60.0);
     let k = KORDI_ROWS.iter().position(|r| r.direction_deg >= d).unwrap_or(4);
@@ -240,6 +244,9 @@ pub fn interpolated_row(direction_deg: f64) -> Result<KordiRow> {
 }
 
 /// The preset gust factors for a direction: midpoints of the (interpolated) Table 3 ranges.
+///
+/// # Errors
+/// Those of [`interpolated_row`].
 pub fn preset_gust_factors(direction_deg: f64) -> Result<(f64, f64)> {
     let r = interpolated_row(direction_deg)?;
     Ok((
@@ -294,6 +301,11 @@ impl KordiField {
     }
 
     /// The field for wind direction `direction_deg` (degrees).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` (not
+    /// finite, or untabulated for the CFD field); a missing or unreadable CFD file
+    /// ([`GridError`](crate::error::GridError)).
     pub fn field(self, direction_deg: f64) -> Result<WindFieldSpec> {
         let profile = || BoundaryLayer::open_country(MEAN_ROOF_HEIGHT);
         Ok(match self {
@@ -315,6 +327,11 @@ pub const CFD_DIRECTIONS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 /// [`KordiField::Cfd`]): loaded from `data/cfd/kordi_<θ>.wbg.gz` under the crate's directory
 /// and placed by [`kordi_placed_grid`]. Errors: an untabulated direction (naming it),
 /// or a missing or unreadable file.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` for an
+/// untabulated direction; [`GridError`](crate::error::GridError) for a missing or unreadable
+/// file.
 pub fn kordi_cfd_field(direction_deg: f64) -> Result<GriddedField> {
     kordi_placed_grid(GriddedField::load(cfd_data(direction_deg, ".wbg.gz")?)?)
 }
@@ -341,6 +358,11 @@ pub const KORDI_INTERNAL_CP: f64 = 0.18;
 /// exported by tools/cfd), the internal coefficient `internal_cp` (the preset:
 /// [`KORDI_INTERNAL_CP`]) and a reach of one chord of the Table-1 panel (1.2 m). Errors: an
 /// untabulated direction, a non-finite `internal_cp`, a missing or unreadable file.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg`
+/// (untabulated) or `surface_pressure.internal_cp` (not finite);
+/// [`GridError`](crate::error::GridError) for a missing or unreadable file.
 pub fn kordi_roof_pressure(direction_deg: f64, internal_cp: f64) -> Result<SurfacePressureLoad> {
     let map = RoofPressureMap::load(cfd_data(direction_deg, "_roof_cp.csv")?)?;
     SurfacePressureLoad::new(
@@ -354,6 +376,10 @@ pub fn kordi_roof_pressure(direction_deg: f64, internal_cp: f64) -> Result<Surfa
 /// A gridded field of the Kordi building placed as the presets place theirs: in the global
 /// frame of the turned building (no further turn), blended over 3 m into the open-country
 /// profile at the grid's faces. Errors: none for a valid grid (the placement is valid).
+///
+/// # Errors
+/// None for a valid grid; the `Result` is that of [`GriddedField::placed`] and
+/// [`GriddedField::with_background`].
 pub fn kordi_placed_grid(grid: GriddedField) -> Result<GriddedField> {
     grid.placed(GridPlacement {
         blend: 3.0,
@@ -367,6 +393,10 @@ pub fn kordi_placed_grid(grid: GriddedField) -> Result<GriddedField> {
 /// per-stage uniform gusts with the Table 3 midpoints, Table 4 MC count, r = 1, h = 0.05 s,
 /// planes x = 20 m and 30 m, the uniform wind and no building. Its results are those of the
 /// crate before wind fields existed, bit for bit.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` when it
+/// is not finite.
 pub fn kordi_paper_scenario(direction_deg: f64) -> Result<Scenario> {
     let row = interpolated_row(direction_deg)?;
     let (dv, dw) = preset_gust_factors(direction_deg)?;
@@ -386,6 +416,9 @@ pub fn kordi_paper_scenario(direction_deg: f64) -> Result<Scenario> {
 /// the source building as a solid target ([`Building::kordi`]): a panel that comes down on its
 /// own roof or against its walls ends there (its contact is counted apart from the ground
 /// landings).
+///
+/// # Errors
+/// Those of [`kordi_paper_scenario`] and [`KordiField::field`].
 pub fn kordi_scenario_with(direction_deg: f64, field: KordiField, source_building: bool) -> Result<Scenario> {
     let mut sc = kordi_paper_scenario(direction_deg)?;
     sc.wind_field = field.field(direction_deg)?;
@@ -406,6 +439,9 @@ pub fn kordi_scenario_with(direction_deg: f64, field: KordiField, source_buildin
 /// The field stays uniform because the validation (VALIDATION.md, case (d)) does not show the
 /// published wake fitting the tunnel better in every direction; the other fields are available
 /// by name through [`kordi_scenario_with`].
+///
+/// # Errors
+/// Those of [`kordi_paper_scenario`].
 pub fn kordi_scenario(direction_deg: f64) -> Result<Scenario> {
     kordi_scenario_with(direction_deg, KordiField::Uniform, true)
 }

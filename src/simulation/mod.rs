@@ -211,6 +211,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// Starts a new flight from `initial` in `wind`, drawing from `rng` (the gust model is
     /// reset with it). Configuration (plate, h, planes, ...) is kept.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a bad wind or start
+    /// state; [`Error::StartBelowGround`]; a start inside a
+    /// building; [`Error::TimeStepTooLarge`] for this wind.
     pub fn restart(&mut self, initial: RigidState, wind: MeanWind, rng: FlightRng) -> Result<()> {
         self.restart_with(initial, wind, Some(rng))
     }
@@ -267,6 +272,12 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// the impact, [`Error::TimeLimit`] when the step would start at or after t_max,
     /// [`Error::NonFinite`] when the state turns NaN/inf (the state is left at the start of
     /// the failed step).
+    ///
+    /// # Errors
+    /// [`Error::FlightOver`] after the impact,
+    /// [`Error::TimeLimit`] when the step would start at or after
+    /// t_max, [`Error::NonFinite`] when the state turns NaN or
+    /// infinite.
     pub fn step(&mut self) -> Result<StepEvent> {
         let before = self.crossings.iter().filter(|c| c.is_some()).count();
         if self.advance()? {
@@ -281,6 +292,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     }
 
     /// Runs until the impact and returns its report.
+    ///
+    /// # Errors
+    /// Those of [`step`](Self::step).
     pub fn run_to_impact(&mut self) -> Result<Impact> {
         self.run_to_contact()?;
         Ok(self.impact_report())
@@ -289,6 +303,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// Runs until the impact, calling `observer(t, state)` at the start, after every full
     /// step, and once with the impact state (built from the contact). Use it to record a
     /// trajectory; the plain [`run_to_impact`](Self::run_to_impact) pays nothing for it.
+    ///
+    /// # Errors
+    /// Those of [`step`](Self::step).
     pub fn run_observed(&mut self, mut observer: impl FnMut(f64, &RigidState)) -> Result<Impact> {
         if self.contact.is_none() {
             observer(self.time(), &self.state);
@@ -311,6 +328,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// Runs until the impact without building a report (no allocation); the result is in
     /// [`contact`](Self::contact) and [`crossings`](Self::crossings).
+    ///
+    /// # Errors
+    /// Those of [`step`](Self::step).
     pub fn run_to_contact(&mut self) -> Result<Contact> {
         // one loop per kind of field, each its own function (see `advance`)
         if self.pressure.is_some() {

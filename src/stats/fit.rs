@@ -53,6 +53,10 @@ fn check_positive_sample(x: &[f64]) -> Result<()> {
 }
 
 /// Maximum-likelihood lognormal fit: μ = mean of ln x, σ² = (1/n) Σ (ln x − μ)².
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a sample that is too small
+/// or has a value that is not finite and > 0, or a degenerate fit (`lognormal.sigma`).
 pub fn fit_lognormal(x: &[f64]) -> Result<LogNormal> {
     check_positive_sample(x)?;
     let n = x.len() as f64;
@@ -65,6 +69,10 @@ pub fn fit_lognormal(x: &[f64]) -> Result<LogNormal> {
 }
 
 /// Gumbel (Type I) fit by moments, Eq. 20 with the sample mean and (n − 1) standard deviation.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a sample that is too small
+/// or has a value that is not finite and > 0.
 pub fn fit_gumbel(x: &[f64]) -> Result<Gumbel> {
     check_positive_sample(x)?;
     let d = describe(x);
@@ -82,6 +90,10 @@ pub struct GaussianKde {
 
 impl GaussianKde {
     /// KDE of `x` (at least 2 finite values, not all equal).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `sample.len` (fewer
+    /// than 2 finite values) or `kde.bandwidth` (all values equal).
     pub fn new(x: &[f64]) -> Result<Self> {
         if x.len() < 2 || x.iter().any(|v| !v.is_finite()) {
             return Err(Error::InvalidParameter {

@@ -82,6 +82,9 @@ pub fn ks_bootstrap_p_value<P: Copy>(
 
 /// KS test of `sample` against the lognormal fitted to it by MLE, with the parametric-bootstrap
 /// p-value from `replicates` refits (seeded by `seed`).
+///
+/// # Errors
+/// Those of [`fit_lognormal`](crate::stats::fit_lognormal).
 pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
     use super::fit::{fit_lognormal, LogNormal};
     fit_lognormal(sample)?;
@@ -101,6 +104,9 @@ pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::Resu
 
 /// KS test of `sample` against the Gumbel fitted to it by moments (Eq. 20), with the
 /// parametric-bootstrap p-value from `replicates` refits (seeded by `seed`).
+///
+/// # Errors
+/// Those of [`fit_gumbel`](crate::stats::fit_gumbel).
 pub fn ks_gumbel(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
     use super::fit::fit_gumbel;
     use crate::wind_speed::Gumbel;

@@ -33,6 +33,11 @@ impl Parameter {
     }
 
     /// Sets the parameter in `scenario`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `scenario.gust` when
+    /// a gust factor is set on a scenario without uniform gusts, or the value the scenario
+    /// refuses.
     pub fn apply(&self, scenario: &mut Scenario, value: f64) -> Result<()> {
         fn uniform(s: &mut Scenario, value: f64) -> Result<&mut crate::gust::UniformGust> {
             match &mut s.gust {

@@ -51,6 +51,10 @@ pub fn stabilised_at(rows: &[(usize, f64)], tolerance: f64) -> usize {
 
 /// Nested study on the landing points of one run (the first N flights for each N of
 /// `counts`; the paper: 100, 250, 500, …, 3000 with a 5 % tolerance).
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `counts` (empty, or a
+/// count above the number of landings).
 pub fn sample_size_study(landings: &[(f64, f64)], counts: &[usize], tolerance: f64) -> Result<SampleSizeStudy> {
     let mut counts = counts.to_vec();
     counts.sort_unstable();

@@ -20,6 +20,10 @@ pub struct SamplingResult {
 
 /// Monte Carlo runs of `scenario` (whose gust must be [`GustSpec::Uniform`]; its factors are
 /// kept) under each of the paper's five sampling schemes, same seed and time step.
+///
+/// # Errors
+/// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `scenario.gust` when the
+/// gust model is not uniform; any error of the Monte Carlo runs.
 pub fn gust_sampling_study<C: CoefficientModel + Clone>(
     scenario: &Scenario,
     coefficients: &C,

@@ -68,6 +68,11 @@ pub struct TimeStepRow {
 
 /// Deterministic flights of `scenario` (no gusts, V_H = `wind_speed`) at each of `steps`
 /// against the flight at `reference_step` (the paper: 0.005 … 0.1 s against 0.003 s).
+///
+/// # Errors
+/// Any error of building or flying the flights
+/// ([`SimulationBuilder::build`](crate::simulation::SimulationBuilder::build),
+/// [`Simulation::run_to_impact`](crate::simulation::Simulation::run_to_impact)).
 pub fn time_step_study<C: CoefficientModel>(
     scenario: &Scenario,
     coefficients: &C,

@@ -151,6 +151,10 @@ impl Building {
     }
 
     /// The same building moved so that its footprint centre is at (x, z) and its base at y.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `building.centre`
+    /// when it is not finite.
     pub fn with_centre(&self, centre: DVec3) -> Result<Self> {
         Self::new(
             centre,

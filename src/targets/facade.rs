@@ -77,6 +77,10 @@ pub struct FacadePass {
 
 impl Facade {
     /// Validated facade (sizes > 0, finite position and heading).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `facade.bottom_centre`, `facade.width`, `facade.height` or `facade.heading`.
     pub fn new(bottom_centre: DVec3, width: f64, height: f64, heading: f64) -> Result<Self> {
         finite_vec("facade.bottom_centre", bottom_centre)?;
         positive("facade.width", width)?;
@@ -95,6 +99,10 @@ impl Facade {
 
     /// An unbounded vertical plane x = `x` facing upwind (the paper's recording planes), as a
     /// facade 1e9 m wide and tall.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `facade.bottom_centre` when `x` is not finite.
     pub fn plane_x(x: f64) -> Result<Self> {
         Self::new(DVec3::new(x, -5e8, 0.0), 1e9, 1e9, 0.0)
     }

@@ -189,6 +189,10 @@ impl GriddedField {
     /// (index (i · n_y + j) · n_z + k, z fastest), placed at the origin with no background.
     /// Errors: an axis with fewer than 4 nodes, not strictly increasing or not finite; an
     /// array whose length does not match the axes; a NaN or infinite value (naming the node).
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError): too few nodes, a non-increasing or non-finite
+    /// axis, a length mismatch, a non-finite value (naming the node), ε without k.
     pub fn new(
         x: Vec<f64>,
         y: Vec<f64>,
@@ -286,6 +290,9 @@ impl GriddedField {
     /// at time `time` on the nodes of the given axes (grid frame = global frame), e.g. to
     /// tabulate an analytic field or to test a grid against its source. Errors: as
     /// [`new`](Self::new) (axes, non-finite values).
+    ///
+    /// # Errors
+    /// Those of [`new`](Self::new).
     pub fn sample(field: &dyn super::WindField, x: Vec<f64>, y: Vec<f64>, z: Vec<f64>, time: f64) -> Result<Self> {
         let mut velocity = Vec::with_capacity(x.len() * y.len() * z.len());
         for &xi in &x {
@@ -300,6 +307,9 @@ impl GriddedField {
 
     /// The same field placed by `placement`. Errors: a non-finite origin or heading, a
     /// negative or non-finite blend width.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate).
     pub fn placed(mut self, placement: GridPlacement) -> Result<Self> {
         self.placement = placement;
         self.validate()?;
@@ -307,6 +317,9 @@ impl GriddedField {
     }
 
     /// The same field with `background` outside the grid (None: uniform (1, 0, 0)).
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate) (the background profile's).
     pub fn with_background(mut self, background: Option<BoundaryLayer>) -> Result<Self> {
         self.background = background;
         self.validate()?;
@@ -441,6 +454,11 @@ impl GriddedField {
 
     /// Checks the placement (finite origin and heading, blend ≥ 0) and the background; the
     /// node data is checked when built.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `grid.placement.origin`, `grid.placement.heading` or `grid.placement.blend`, or the
+    /// background profile's bad parameter.
     pub fn validate(&self) -> Result<()> {
         finite_vec("grid.placement.origin", self.placement.origin)?;
         finite("grid.placement.heading", self.placement.heading)?;

@@ -51,6 +51,10 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> GridError {
 impl GriddedField {
     /// Loads a grid file: binary (plain or gzip) when it starts with the binary or gzip magic
     /// bytes, CSV otherwise. Errors: [`GridError`] naming the line, node or value.
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError): I/O (naming the path), or the errors of
+    /// [`from_csv`](Self::from_csv) and [`from_binary`](Self::from_binary).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let mut bytes = std::fs::read(path).map_err(|e| io_err(path, e))?;
@@ -74,6 +78,10 @@ impl GriddedField {
     }
 
     /// Parses the CSV form (see the module docs).
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError) naming the line, node or value: header, malformed
+    /// row, non-finite value, duplicate node, hole, axis.
     pub fn from_csv(text: &str) -> Result<Self> {
         let mut lines = text.lines().enumerate().filter(|(_, l)| {
             let t = l.trim();
@@ -202,6 +210,9 @@ impl GriddedField {
     }
 
     /// Writes the CSV form to `path`.
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError) for an I/O failure, naming the path.
     pub fn save_csv(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();
         std::fs::write(path, self.to_csv()).map_err(|e| io_err(path, e).into())
@@ -255,6 +266,9 @@ impl GriddedField {
     }
 
     /// Writes the binary form to `path`, gzip-compressed when `compress`.
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError) for an I/O failure, naming the path.
     pub fn save_binary(&self, path: impl AsRef<Path>, precision: GridPrecision, compress: bool) -> Result<()> {
         let path = path.as_ref();
         let raw = self.to_binary(precision);
@@ -269,6 +283,10 @@ impl GriddedField {
     }
 
     /// Parses the (uncompressed) binary form.
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError): a wrong magic number or format, a truncated or
+    /// oversized file, and the errors of [`new`](Self::new).
     pub fn from_binary(bytes: &[u8]) -> Result<Self> {
         if bytes.len() < 28 || &bytes[..8] != MAGIC {
             return Err(GridError::Format {

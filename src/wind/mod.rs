@@ -97,6 +97,10 @@ impl MeanWind {
     }
 
     /// Checks V_H and r are finite and ≥ 0 (NaN wind is rejected).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `wind.reference_speed` or `wind.flight_wind_ratio` when not finite and ≥ 0.
     pub fn validate(&self) -> Result<()> {
         non_negative("wind.reference_speed", self.reference_speed)?;
         non_negative("wind.flight_wind_ratio", self.flight_wind_ratio)?;
@@ -129,6 +133,11 @@ pub trait WindField: std::fmt::Debug + Send + Sync {
     }
 
     /// Checks the field's parameters; called by the builders.
+    ///
+    /// # Errors
+    /// An implementation returns [`Error::InvalidParameter`](crate::Error::InvalidParameter)
+    /// (or a [`GridError`](crate::error::GridError)) naming its bad parameter; the default
+    /// accepts everything.
     fn validate(&self) -> Result<()> {
         Ok(())
     }

@@ -57,6 +57,9 @@ pub const OPEN_COUNTRY_ROUGHNESS: f64 = 0.03;
 impl BoundaryLayer {
     /// A log-law profile with roughness length z₀ (no displacement), reference height z_ref
     /// and a floor at 1 m, on ground y = 0.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate).
     pub fn log_law(roughness_length: f64, reference_height: f64) -> Result<Self> {
         let p = Self {
             law: ProfileLaw::Log {
@@ -72,6 +75,9 @@ impl BoundaryLayer {
     }
 
     /// A power-law profile with exponent α, reference height z_ref and a floor at 1 m.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate).
     pub fn power_law(exponent: f64, reference_height: f64) -> Result<Self> {
         let p = Self {
             law: ProfileLaw::Power { exponent },
@@ -89,11 +95,17 @@ impl BoundaryLayer {
     /// (Wieringa 1992, *J. Wind Eng. Ind. Aerodyn.* 41–44, 357–368) and the usual value for
     /// ASCE 7 exposure C. Kordi et al. (2010) tested in open-country exposure; their paper was
     /// not available to check the tunnel's own z₀, so this is an assumption of the presets.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate) (a reference height not above the 1 m floor).
     pub fn open_country(reference_height: f64) -> Result<Self> {
         Self::log_law(OPEN_COUNTRY_ROUGHNESS, reference_height)
     }
 
     /// The same profile with the floor at `floor_height` m.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate).
     pub fn with_floor(mut self, floor_height: f64) -> Result<Self> {
         self.floor_height = floor_height;
         self.validate()?;
@@ -158,6 +170,10 @@ impl BoundaryLayer {
 
     /// Checks the parameters: z_ref > z_f > 0; α finite and ≥ 0; z₀ > 0, d ≥ 0 and
     /// z_f > d + z₀ (the log law is positive above the floor); base height finite.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming the
+    /// `boundary_layer.*` parameter that is out of its domain.
     pub fn validate(&self) -> Result<()> {
         positive("boundary_layer.reference_height", self.reference_height)?;
         positive("boundary_layer.floor_height", self.floor_height)?;

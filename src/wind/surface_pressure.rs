@@ -118,6 +118,11 @@ impl RoofPressureMap {
     /// A map from its axes (m, strictly increasing, at least 2 nodes each) and values,
     /// `cp[i * w.len() + j]` at (`u[i]`, `w[j]`). Errors: too few or non-increasing nodes, a
     /// length mismatch, a non-finite C_p (naming the node).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) (too few nodes,
+    /// `roof_pressure.cp` of the wrong length) or [`GridError`](crate::error::GridError) (a
+    /// non-increasing axis, a non-finite value naming the node).
     pub fn new(u: Vec<f64>, w: Vec<f64>, cp: Vec<f64>) -> Result<Self> {
         check_axis("u", &u)?;
         check_axis("w", &w)?;
@@ -144,6 +149,10 @@ impl RoofPressureMap {
     /// Parses CSV text: `#` comment lines, the header `u,w,cp`, then one row per node in any
     /// order, every (u, w) combination exactly once. Errors: [`GridError`] naming the line or
     /// the node (reported as (u, 0, w)).
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError) naming the line or the node (as (u, 0, w)):
+    /// header, malformed row, duplicate, hole; and those of [`new`](Self::new).
     pub fn from_csv(text: &str) -> Result<Self> {
         let mut rows = text.lines().enumerate().filter(|(_, l)| {
             let t = l.trim();
@@ -211,6 +220,10 @@ impl RoofPressureMap {
 
     /// Loads a CSV file (see [`from_csv`](Self::from_csv)). Errors: I/O (naming the path) or
     /// the parse errors.
+    ///
+    /// # Errors
+    /// [`GridError`](crate::error::GridError) for an I/O failure (naming the path), and those
+    /// of [`from_csv`](Self::from_csv).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|e| GridError::Io {
@@ -260,8 +273,10 @@ pub struct SurfacePressureLoad {
 
 impl SurfacePressureLoad {
     /// The load of `map` on `building`'s roof with internal coefficient `internal_cp` and
-    /// the default reach, one chord (the shorter edge) of `plate`. Errors: non-finite
-    /// `internal_cp`.
+    /// the default reach, one chord (the shorter edge) of `plate`.
+    ///
+    /// # Errors
+    /// Those of [`validate`](Self::validate): a non-finite `internal_cp`.
     pub fn new(building: Building, map: RoofPressureMap, internal_cp: f64, plate: &Plate) -> Result<Self> {
         let load = Self {
             building,
@@ -274,6 +289,11 @@ impl SurfacePressureLoad {
     }
 
     /// Checks `internal_cp` (finite) and `reach` (> 0, finite), naming the bad one.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// `surface_pressure.internal_cp` (not finite) or `surface_pressure.reach` (not finite and
+    /// > 0).
     pub fn validate(&self) -> Result<()> {
         finite("surface_pressure.internal_cp", self.internal_cp)?;
         positive("surface_pressure.reach", self.reach)?;

@@ -213,6 +213,10 @@ impl From<BuildingWake> for WakeSpec {
 impl BuildingWake {
     /// The wake of `geometry` on `profile`. Errors: an invalid profile, a non-finite centre,
     /// or a size ≤ 0 (a zero-size building).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming the profile's or the
+    /// geometry's bad parameter (a non-finite centre, a size ≤ 0).
     pub fn new(profile: BoundaryLayer, geometry: WakeGeometry) -> Result<Self> {
         profile.validate()?;
         geometry.validate()?;
@@ -225,6 +229,9 @@ impl BuildingWake {
     }
 
     /// The wake of `building` (projected on the wind by [`WakeGeometry::of_building`]).
+    ///
+    /// # Errors
+    /// Those of [`new`](Self::new).
     pub fn of_building(profile: BoundaryLayer, building: &Building) -> Result<Self> {
         Self::new(profile, WakeGeometry::of_building(building))
     }
@@ -323,6 +330,9 @@ impl BuildingWake {
 
     /// Checks the parameters (they are checked at construction; this re-checks a value that
     /// was built by hand).
+    ///
+    /// # Errors
+    /// Those of [`new`](Self::new).
     pub fn validate(&self) -> Result<()> {
         self.profile.validate()?;
         self.geometry.validate()?;
