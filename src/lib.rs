@@ -38,6 +38,7 @@
 //! ```
 #![deny(missing_docs)]
 #![warn(clippy::missing_errors_doc)]
+#![warn(missing_debug_implementations)]
 
 pub mod aero;
 pub mod dynamics;

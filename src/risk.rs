@@ -81,6 +81,27 @@ pub enum Target {
 }
 
 /// Impacts on one target, with the hit probability per flight attempted.
+///
+/// # Examples
+/// A wall 30 m downwind of the Kordi panel, taller and wider than any flight: every panel
+/// hits it, with its momentum and energy at the contact.
+/// ```
+/// use windborne::glam::DVec3;
+/// use windborne::montecarlo::MonteCarlo;
+/// use windborne::risk::TargetHits;
+/// use windborne::scenario::kordi_paper_scenario;
+/// use windborne::targets::Building;
+///
+/// let mut sc = kordi_paper_scenario(0.0)?;
+/// sc.buildings = vec![Building::new(DVec3::new(32.0, 0.0, 0.0), 4.0, 2000.0, 0.0, 500.0, 500.0)?];
+/// let run = MonteCarlo::builder(sc.clone()).flights(200).seed(1).build()?.run()?;
+/// let wall = TargetHits::building(&sc, &run, 0)?;
+/// assert_eq!(wall.hit.hits, 200);
+/// let ex = wall.momentum_exceedance(&[500.0]);
+/// println!("P(momentum > 500 kg m/s | hit) = {:.2}", ex[0].given_hit);
+/// assert!(TargetHits::building(&sc, &run, 1).is_err()); // no second building
+/// # Ok::<(), windborne::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TargetHits {
