@@ -12,7 +12,11 @@ use windborne::aero::AnalyticPlate;
 use windborne::scenario::{kordi_scenario, wind_tunnel_targets};
 use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse(
         "calibrate [--direction LIST=0,15,30,45,60] [--flights N=500] [--seed S=2010] [--ratio] [--out DIR]",
     );

@@ -29,7 +29,11 @@ usage: cargo run --release --example downstream_building -- [options]
   --energy LIST    kinetic-energy levels, J (default 1000,5000,10000,20000)
   --out DIR        output folder (default target/windborne/downstream_building)";
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse(HELP);
     let flights: u64 = args.get("flights", 5000);
     let seed: u64 = args.get("seed", 2010);

@@ -11,7 +11,11 @@ use windborne::aero::AnalyticPlate;
 use windborne::scenario::{kordi_scenario, wind_tunnel_targets};
 use windborne::studies::gust_sampling_study;
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse("gust_sampling_study [--direction D=0] [--flights N=2000] [--seed S=2010] [--out DIR]");
     let dir: f64 = args.get("direction", 0.0);
     let flights: u64 = args.get("flights", 2000);

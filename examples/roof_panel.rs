@@ -57,7 +57,11 @@ fn scenario(dir: f64, field: Option<&str>, building: bool) -> Result<Scenario, B
     Ok(kordi_scenario_with(dir, f, building)?)
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse(HELP);
     let seed: u64 = args.get("seed", 2010);
     let dt: f64 = args.get("dt", 0.05);

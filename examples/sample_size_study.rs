@@ -11,7 +11,11 @@ use windborne::montecarlo::MonteCarlo;
 use windborne::scenario::kordi_scenario;
 use windborne::studies::sample_size_study;
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse("sample_size_study [--seed S=2010] [--tolerance T=0.05] [--out DIR]");
     let seed: u64 = args.get("seed", 2010);
     let tol: f64 = args.get("tolerance", 0.05);

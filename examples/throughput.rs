@@ -44,7 +44,11 @@ fn scenario(name: &str) -> Result<Scenario, Box<dyn std::error::Error>> {
     })
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse(
         "throughput [--flights N=200000] [--threads T] [--lanes 1|2|4] [--seed S=1] [--field paper|uniform-building|profile|prime-wake|grid-wake|grid:FILE]",
     );

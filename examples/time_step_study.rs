@@ -11,7 +11,11 @@ use windborne::aero::AnalyticPlate;
 use windborne::scenario::{interpolated_row, kordi_scenario};
 use windborne::studies::time_step_study;
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(run())
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args = Args::parse("time_step_study [--out DIR] [--reference H]");
     let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/time_step_study"));
     let reference: f64 = args.get("reference", 0.003);

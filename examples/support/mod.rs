@@ -7,14 +7,33 @@ pub mod cfd_axes;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
+/// Runs an example's body: an error is printed with its `Display` form (not `Debug`) and
+/// the process exits with status 1.
+pub fn exit_on_error(result: Result<(), Box<dyn std::error::Error>>) -> std::process::ExitCode {
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
 /// Parsed `--key value` / `--flag` arguments.
 pub struct Args {
     values: HashMap<String, String>,
 }
 
 impl Args {
-    /// Parses `std::env::args()`, printing `help` and exiting on `--help`.
+    /// Parses `std::env::args()`, printing `help` and exiting on `--help`. Every `--name`
+    /// that `help` mentions is an option; any other is refused (exit code 2), so that a typo
+    /// such as `--flight 10` does not silently run the default.
     pub fn parse(help: &str) -> Self {
+        let known: Vec<&str> = help
+            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '_'))
+            .filter_map(|t| t.strip_prefix("--"))
+            .filter(|t| !t.is_empty())
+            .collect();
         let mut values = HashMap::new();
         let mut it = std::env::args().skip(1).peekable();
         while let Some(a) = it.next() {
@@ -26,6 +45,10 @@ impl Args {
                 eprintln!("unexpected argument `{a}`\n\n{help}");
                 std::process::exit(2);
             };
+            if !known.contains(&key) {
+                eprintln!("error: unknown option `--{key}` (see --help)\n\n{help}");
+                std::process::exit(2);
+            }
             let v = match it.peek() {
                 Some(n) if !n.starts_with("--") => it.next().unwrap(),
                 _ => "true".into(),

@@ -60,7 +60,11 @@ fn set(sc: &mut Scenario, v: &[f64]) -> windborne::Result<()> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    support::exit_on_error(validate())
+}
+
+fn validate() -> Result<(), Box<dyn std::error::Error>> {
     let args =
         Args::parse("validate [--cal-flights N=500] [--seed S=2010] [--bootstrap B=500] [--out FILE=VALIDATION.md]");
     let cal_flights: u64 = args.get("cal-flights", 500);
