@@ -51,6 +51,7 @@ pub mod gust;
 pub mod impact;
 mod lanes;
 pub mod montecarlo;
+mod nodes;
 pub mod plate;
 pub mod risk;
 pub mod rng;

@@ -3,6 +3,7 @@
 use super::coefficients::{AeroCoefficients, CoefficientModel};
 use super::flow::FlowAngles;
 use crate::error::TableError;
+use crate::nodes::Misfit;
 use crate::plate::Plate;
 use glam::DVec3;
 use std::fmt::Write as _;
@@ -122,10 +123,9 @@ impl CoefficientTable {
                 }
             }
         }
-        let axis = |name: &'static str, pick: fn(&(f64, f64, f64, f64)) -> f64| {
-            let mut v: Vec<f64> = rows.clone().map(|(_, r)| pick(&r)).collect();
-            v.sort_by(f64::total_cmp);
-            v.dedup();
+        let coords = || rows.clone().map(|(_, r)| [r.0, r.1]);
+        let [eps, gam] = crate::nodes::axes(coords());
+        for (name, v) in [("epsilon_deg", &eps), ("gamma_deg", &gam)] {
             if v.len() < 2 {
                 return Err(TableError::TooFewNodes {
                     axis: name,
@@ -139,35 +139,32 @@ impl CoefficientTable {
                     max: v[v.len() - 1],
                 });
             }
-            Ok(v)
-        };
-        let eps = axis("epsilon_deg", |r| r.0)?;
-        let gam = axis("gamma_deg", |r| r.1)?;
-        let n = eps.len() * gam.len();
-        let mut c_n = vec![f64::NAN; n];
-        let mut h = vec![f64::NAN; n];
-        let mut seen = vec![false; n];
-        for (line, (e, g, c, hh)) in rows {
-            let i = eps.partition_point(|&x| x < e);
-            let j = gam.partition_point(|&x| x < g);
-            let k = i * gam.len() + j;
-            if seen[k] {
-                return Err(TableError::Duplicate {
+        }
+        let axes = [eps, gam];
+        let slots = crate::nodes::place(&axes, coords()).map_err(|m| match m {
+            Misfit::Duplicate(r) => {
+                let (line, (e, g, _, _)) = rows.clone().nth(r).expect("row of the table");
+                TableError::Duplicate {
                     epsilon_deg: e,
                     gamma_deg: g,
                     line,
-                });
+                }
             }
-            seen[k] = true;
+            Misfit::Hole(k) => {
+                let [e, g] = crate::nodes::node(&axes, k);
+                TableError::Hole {
+                    epsilon_deg: e,
+                    gamma_deg: g,
+                }
+            }
+        })?;
+        let n = slots.len();
+        let (mut c_n, mut h) = (vec![0.0; n], vec![0.0; n]);
+        for ((_, (_, _, c, hh)), &k) in rows.zip(&slots) {
             c_n[k] = c;
             h[k] = hh;
         }
-        if let Some(k) = seen.iter().position(|s| !s) {
-            return Err(TableError::Hole {
-                epsilon_deg: eps[k / gam.len()],
-                gamma_deg: gam[k % gam.len()],
-            });
-        }
+        let [eps, gam] = axes;
         let uniform = [uniform_step(&eps), uniform_step(&gam)];
         Ok(Self {
             epsilon_deg: eps,

@@ -25,6 +25,7 @@
 
 use super::grid::GriddedField;
 use crate::error::{GridError, Result};
+use crate::nodes::{self, Misfit};
 use std::io::{Read, Write};
 use std::path::Path;
 
@@ -135,32 +136,28 @@ impl GriddedField {
             }
             rows.push((i + 1, v));
         }
-        let axis = |c: usize| {
-            let mut a: Vec<f64> = rows.iter().map(|r| r.1[c]).collect();
-            a.sort_by(f64::total_cmp);
-            a.dedup();
-            a
-        };
-        let (x, y, z) = (axis(0), axis(1), axis(2));
-        let (nx, ny, nz) = (x.len(), y.len(), z.len());
-        let pos = |a: &[f64], t: f64| a.binary_search_by(|p| p.total_cmp(&t)).expect("node on its axis");
-        let n = nx * ny * nz;
-        let mut seen: Vec<usize> = vec![0; n];
-        let mut velocity = vec![[0.0; 3]; n];
-        let mut k = (channels >= 4).then(|| vec![0.0; n]);
-        let mut eps = (channels == 5).then(|| vec![0.0; n]);
-        for (line, v) in &rows {
-            let idx = (pos(&x, v[0]) * ny + pos(&y, v[1])) * nz + pos(&z, v[2]);
-            if seen[idx] != 0 {
-                return Err(GridError::Duplicate {
+        let coords = || rows.iter().map(|r| [r.1[0], r.1[1], r.1[2]]);
+        let axes = nodes::axes(coords());
+        let slots = nodes::place(&axes, coords()).map_err(|m| match m {
+            Misfit::Duplicate(r) => {
+                let (line, v) = rows[r];
+                GridError::Duplicate {
                     x: v[0],
                     y: v[1],
                     z: v[2],
-                    line: *line,
+                    line,
                 }
-                .into());
             }
-            seen[idx] = *line;
+            Misfit::Hole(k) => {
+                let [x, y, z] = nodes::node(&axes, k);
+                GridError::Hole { x, y, z }
+            }
+        })?;
+        let n = slots.len();
+        let mut velocity = vec![[0.0; 3]; n];
+        let mut k = (channels >= 4).then(|| vec![0.0; n]);
+        let mut eps = (channels == 5).then(|| vec![0.0; n]);
+        for ((_, v), &idx) in rows.iter().zip(&slots) {
             velocity[idx] = [v[3], v[4], v[5]];
             if let Some(k) = &mut k {
                 k[idx] = v[6];
@@ -169,14 +166,7 @@ impl GriddedField {
                 e[idx] = v[7];
             }
         }
-        if let Some(idx) = seen.iter().position(|&s| s == 0) {
-            return Err(GridError::Hole {
-                x: x[idx / (ny * nz)],
-                y: y[(idx / nz) % ny],
-                z: z[idx % nz],
-            }
-            .into());
-        }
+        let [x, y, z] = axes;
         GriddedField::new(x, y, z, velocity, k, eps)
     }
 

@@ -33,6 +33,7 @@
 use super::smoothstep;
 use crate::dynamics::ExternalLoad;
 use crate::error::{finite, positive, Error, GridError, Result};
+use crate::nodes::Misfit;
 use crate::plate::Plate;
 use crate::targets::Building;
 use glam::{DQuat, DVec3};
@@ -182,39 +183,25 @@ impl RoofPressureMap {
             }
             nodes.push((v[0], v[1], v[2], i + 1));
         }
-        let distinct = |k: usize| {
-            let mut a: Vec<f64> = nodes.iter().map(|n| if k == 0 { n.0 } else { n.1 }).collect();
-            a.sort_by(f64::total_cmp);
-            a.dedup();
-            a
-        };
-        let (u, w) = (distinct(0), distinct(1));
-        let mut cp = vec![f64::NAN; u.len() * w.len()];
-        let mut seen = vec![false; cp.len()];
-        for &(nu, nw, c, line) in &nodes {
-            let i = u.partition_point(|&v| v < nu);
-            let j = w.partition_point(|&v| v < nw);
-            let k = i * w.len() + j;
-            if seen[k] {
-                return Err(GridError::Duplicate {
-                    x: nu,
-                    y: 0.0,
-                    z: nw,
-                    line,
+        let coords = || nodes.iter().map(|n| [n.0, n.1]);
+        let axes = crate::nodes::axes(coords());
+        let slots = crate::nodes::place(&axes, coords()).map_err(|m| -> Error {
+            match m {
+                Misfit::Duplicate(r) => {
+                    let (x, z, _, line) = nodes[r];
+                    GridError::Duplicate { x, y: 0.0, z, line }.into()
                 }
-                .into());
+                Misfit::Hole(k) => {
+                    let [x, z] = crate::nodes::node(&axes, k);
+                    GridError::Hole { x, y: 0.0, z }.into()
+                }
             }
-            seen[k] = true;
-            cp[k] = c;
+        })?;
+        let mut cp = vec![0.0; slots.len()];
+        for (n, &k) in nodes.iter().zip(&slots) {
+            cp[k] = n.2;
         }
-        if let Some(k) = seen.iter().position(|s| !s) {
-            return Err(GridError::Hole {
-                x: u[k / w.len()],
-                y: 0.0,
-                z: w[k % w.len()],
-            }
-            .into());
-        }
+        let [u, w] = axes;
         Self::new(u, w, cp)
     }
 
