@@ -6,7 +6,7 @@
 //! differ in the last bits of libm functions (atan2, tanh, exp, ln), so the pin is platform
 //! specific.
 
-use windborne::montecarlo::MonteCarlo;
+use windborne::montecarlo::{FlightOutcome, MonteCarlo};
 use windborne::scenario::kordi_paper_scenario;
 
 fn fnv1a(words: impl Iterator<Item = u64>) -> u64 {
@@ -20,7 +20,9 @@ fn fnv1a(words: impl Iterator<Item = u64>) -> u64 {
     h
 }
 
-fn digest(direction: f64) -> u64 {
+/// FNV-1a of the bits of `fields` of the first 64 outcomes of the paper's scenario at
+/// `direction`, seed 2010.
+fn digest<const N: usize>(direction: f64, fields: impl Fn(&FlightOutcome) -> [f64; N]) -> u64 {
     let run = MonteCarlo::builder(kordi_paper_scenario(direction).unwrap())
         .flights(64)
         .seed(2010)
@@ -28,24 +30,34 @@ fn digest(direction: f64) -> u64 {
         .unwrap()
         .run()
         .unwrap();
-    fnv1a(run.outcomes.iter().flat_map(|o| {
-        [
-            o.wind_speed,
-            o.flight_time,
-            o.landing.x,
-            o.landing.z,
-            o.impact_velocity.x,
-            o.impact_velocity.y,
-            o.impact_velocity.z,
-        ]
-        .map(f64::to_bits)
-    }))
+    fnv1a(run.outcomes.iter().flat_map(|o| fields(o).map(f64::to_bits)))
+}
+
+fn trajectory(o: &FlightOutcome) -> [f64; 7] {
+    [
+        o.wind_speed,
+        o.flight_time,
+        o.landing.x,
+        o.landing.z,
+        o.impact_velocity.x,
+        o.impact_velocity.y,
+        o.impact_velocity.z,
+    ]
+}
+
+fn risk(o: &FlightOutcome) -> [f64; 4] {
+    [
+        o.momentum,
+        o.kinetic_energy.translational,
+        o.kinetic_energy.rotational,
+        o.v_mag,
+    ]
 }
 
 #[test]
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 fn first_outcomes_digest_is_pinned() {
-    let got = [digest(0.0), digest(30.0)];
+    let got = [digest(0.0, trajectory), digest(30.0, trajectory)];
     eprintln!("digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
@@ -54,31 +66,12 @@ fn first_outcomes_digest_is_pinned() {
     );
 }
 
-fn momentum_energy_digest(direction: f64) -> u64 {
-    let run = MonteCarlo::builder(kordi_paper_scenario(direction).unwrap())
-        .flights(64)
-        .seed(2010)
-        .build()
-        .unwrap()
-        .run()
-        .unwrap();
-    fnv1a(run.outcomes.iter().flat_map(|o| {
-        [
-            o.momentum,
-            o.kinetic_energy.translational,
-            o.kinetic_energy.rotational,
-            o.v_mag,
-        ]
-        .map(f64::to_bits)
-    }))
-}
-
 /// The risk outputs (momentum, translational and rotational energy, V̄_mag) of the same
 /// flights, pinned apart so that the first digest stays comparable with earlier versions.
 #[test]
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 fn risk_outputs_digest_is_pinned() {
-    let got = [momentum_energy_digest(0.0), momentum_energy_digest(30.0)];
+    let got = [digest(0.0, risk), digest(30.0, risk)];
     eprintln!("risk digests: {:#018x} {:#018x}", got[0], got[1]);
     assert_eq!(
         got,
