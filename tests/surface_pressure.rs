@@ -29,6 +29,18 @@ fn flight(load: Option<SurfacePressureLoad>, h: f64) -> Simulation {
         .unwrap()
 }
 
+/// (Δv, Δω) after one step of `h` with the load against one without.
+fn tiny_step_difference(load: SurfacePressureLoad, h: f64) -> (DVec3, DVec3) {
+    let mut with = flight(Some(load), h);
+    let mut without = flight(None, h);
+    with.step().unwrap();
+    without.step().unwrap();
+    (
+        with.state().velocity - without.state().velocity,
+        with.state().angular_velocity - without.state().angular_velocity,
+    )
+}
+
 #[test]
 fn a_zero_pressure_difference_changes_nothing() {
     // C_p,e = C_p,i everywhere: the loaded path must fly exactly the unloaded flight
@@ -71,11 +83,7 @@ fn the_release_load_by_hand_reaches_the_acceleration() {
     assert!(got.moment.length() < 1e-9 * force);
     // one tiny step with and without: the velocities differ by F h / m (to O(h²))
     let h = 1e-5;
-    let mut with = flight(Some(load), h);
-    let mut without = flight(None, h);
-    with.step().unwrap();
-    without.step().unwrap();
-    let dv = with.state().velocity - without.state().velocity;
+    let (dv, _) = tiny_step_difference(load, h);
     let expect = normal * (force / Plate::roof_sheathing().mass() * h);
     assert!((dv - expect).length() < 1e-3 * expect.length(), "{dv:?} vs {expect:?}");
 }
@@ -94,11 +102,7 @@ fn an_uneven_roof_pressure_turns_the_panel() {
     let m = load.load(&plate, s0.position, s0.orientation, q).moment;
     assert!(m.z.abs() > 10.0, "{m:?}");
     let h = 1e-5;
-    let mut with = flight(Some(load), h);
-    let mut without = flight(None, h);
-    with.step().unwrap();
-    without.step().unwrap();
-    let dw = with.state().angular_velocity - without.state().angular_velocity;
+    let (_, dw) = tiny_step_difference(load, h);
     let inertia = plate.inertia();
     let expect = DVec3::new(m.x / inertia.x, m.y / inertia.y, m.z / inertia.z) * h;
     assert!((dw - expect).length() < 1e-3 * expect.length(), "{dw:?} vs {expect:?}");

@@ -56,7 +56,7 @@ impl MeanWindOf for LoadedMean {
     const LOADED: bool = true;
     #[inline(always)]
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
-        field.velocity(position, time)
+        FieldMean::mean(field, position, time)
     }
 }
 
