@@ -39,24 +39,13 @@ pub fn section(md: &mut String, cases: &[Case], fig_dir: &Path) -> std::io::Resu
     let mut dev = (0.0, 0.0, 0usize);
     let mut curve_pts = (Vec::new(), Vec::new());
     for w in edges.windows(2) {
-        let mean_in = |p: &[SpeedPoint]| {
-            let v: Vec<f64> = p
-                .iter()
-                .filter(|q| q.k_x_star >= w[0] && q.k_x_star < w[1])
-                .map(|q| q.u_over_u)
-                .collect();
-            (v.iter().sum::<f64>() / v.len().max(1) as f64, v.len())
+        // (mean u/U, mean K x*, count) of the points in the bin
+        let bin = |p: &[SpeedPoint]| {
+            let v: Vec<&SpeedPoint> = p.iter().filter(|q| q.k_x_star >= w[0] && q.k_x_star < w[1]).collect();
+            let mean = |f: fn(&SpeedPoint) -> f64| v.iter().map(|q| f(q)).sum::<f64>() / v.len().max(1) as f64;
+            (mean(|q| q.u_over_u), mean(|q| q.k_x_star), v.len())
         };
-        let ((ma, na), (mc, nc)) = (mean_in(&pa), mean_in(&pc));
-        let centre = |p: &[SpeedPoint]| {
-            let v: Vec<f64> = p
-                .iter()
-                .filter(|q| q.k_x_star >= w[0] && q.k_x_star < w[1])
-                .map(|q| q.k_x_star)
-                .collect();
-            v.iter().sum::<f64>() / v.len().max(1) as f64
-        };
-        let (ca, cc) = (centre(&pa), centre(&pc));
+        let ((ma, ca, na), (mc, cc, nc)) = (bin(&pa), bin(&pc));
         if na > 0 {
             dev.0 += (ma - lin_letchford_holmes(ca)).powi(2);
             dev.2 += 1;
