@@ -6,7 +6,12 @@ use glam::DVec3;
 /// x' = x cos a + z sin a, y' = y, z' = −x sin a + z cos a.
 #[inline]
 pub fn rotate_y(v: DVec3, a: f64) -> DVec3 {
-    let (s, c) = a.sin_cos();
+    rotate_y_sin_cos(v, a.sin_cos())
+}
+
+/// [`rotate_y`] with `a.sin_cos()` given, for callers that turn many vectors by one angle.
+#[inline]
+pub(crate) fn rotate_y_sin_cos(v: DVec3, (s, c): (f64, f64)) -> DVec3 {
     DVec3::new(v.x * c + v.z * s, v.y, -v.x * s + v.z * c)
 }
 

@@ -2,7 +2,7 @@
 
 use crate::error::{finite, finite_vec, positive, Error, Result};
 use crate::events::{bisect_root, HermiteSegment};
-use crate::geometry::rotate_y;
+use crate::geometry::{rotate_y, rotate_y_sin_cos};
 use glam::DVec3;
 
 /// A face of a [`Building`]. U is the building's local axis across the ridge (global x before
@@ -52,6 +52,9 @@ pub struct Building {
     ridge_height: f64,
     planes: [(DVec3, f64); 7],
     bounds: (DVec3, DVec3),
+    /// `(-heading).sin_cos()`, for [`to_local`](Self::to_local) (called per RK4 stage by the
+    /// surface-pressure load).
+    to_local_turn: (f64, f64),
 }
 
 /// Serialised form of a [`Building`].
@@ -138,6 +141,7 @@ impl Building {
             ridge_height,
             planes: [(DVec3::ZERO, 0.0); 7],
             bounds: (DVec3::ZERO, DVec3::ZERO),
+            to_local_turn: (-heading).sin_cos(),
         };
         b.prepare();
         Ok(b)
@@ -254,7 +258,7 @@ impl Building {
     /// `p` (global, m) in the building's own axes: origin at the footprint centre on the base,
     /// x across the ridge, y up, z along the ridge (the inverse of the heading rotation).
     pub fn to_local(&self, p: DVec3) -> DVec3 {
-        rotate_y(p - self.centre, -self.heading)
+        rotate_y_sin_cos(p - self.centre, self.to_local_turn)
     }
 
     /// Outward unit normal (global) of the roof slope on `p`'s side of the ridge: the
