@@ -376,6 +376,26 @@ mod tests {
     }
 
     #[test]
+    fn minus_zero_and_zero_are_one_node() {
+        // a file written by another tool may print the same coordinate as -0 and as 0
+        let mut csv = String::from("x,y,z,u,v,w\n");
+        for x in 0..4 {
+            for y in 0..4 {
+                for z in 0..4 {
+                    let zs = if z == 0 && x % 2 == 0 {
+                        "-0".to_string()
+                    } else {
+                        z.to_string()
+                    };
+                    csv += &format!("{x},{y},{zs},1,0,0\n");
+                }
+            }
+        }
+        let g = GriddedField::from_csv(&csv).unwrap();
+        assert_eq!(g.axes().2.len(), 4);
+    }
+
+    #[test]
     fn binary_round_trips() {
         let g = with_turbulence();
         let dir = std::env::temp_dir().join(format!("windborne-grid-{}", std::process::id()));
