@@ -7,13 +7,27 @@
 #[derive(Debug, Clone)]
 pub(crate) struct Axis {
     nodes: Vec<f64>,
-    inv_width: Vec<f64>,
-    /// Per cell i: the first stencil node and the cubic coefficients (in τ, constant term
-    /// first) of its four weights.
-    cells: Vec<(usize, [[f64; 4]; 4])>,
+    /// Everything a lookup reads of cell i, in one place (one or two cache lines).
+    cells: Vec<Cell>,
     /// Cell index of the bucket floor((t − a₀)/δ), δ no wider than the narrowest cell.
     bucket: Vec<usize>,
     inv_bucket: f64,
+    /// a₀ and the last bucket's index (as f64), kept beside `inv_bucket`.
+    first: f64,
+    last_bucket: f64,
+}
+
+/// Cell i of an axis: [start, end) = [a_i, a_{i+1}), 1/(a_{i+1} − a_i), the first stencil
+/// node, and the cubic coefficients of its four weights in τ, by power: `c[p][j]` multiplies
+/// τ^p in the weight of node base + j (so that the four weights evaluate as one 4-wide Horner
+/// scheme).
+#[derive(Debug, Clone)]
+struct Cell {
+    start: f64,
+    end: f64,
+    inv_width: f64,
+    base: usize,
+    c: [[f64; 4]; 4],
 }
 
 impl PartialEq for Axis {
@@ -33,7 +47,6 @@ impl Axis {
     /// An axis of at least 4 strictly increasing finite nodes (checked by the caller).
     pub(crate) fn new(nodes: Vec<f64>) -> Self {
         let n = nodes.len();
-        let inv_width = nodes.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
         // the weights as polynomials in τ: H00 = 1 − 3τ² + 2τ³, H10 = τ − 2τ² + τ³,
         // H01 = 3τ² − 2τ³, H11 = −τ² + τ³ (coefficients of τ⁰…τ³)
         const H00: [f64; 4] = [1.0, 0.0, -3.0, 2.0];
@@ -46,18 +59,24 @@ impl Axis {
                 let h = nodes[i + 1] - nodes[i];
                 let mut c = [[0.0; 4]; 4];
                 for p in 0..4 {
-                    c[i - base][p] += H00[p];
-                    c[i + 1 - base][p] += H01[p];
+                    c[p][i - base] += H00[p];
+                    c[p][i + 1 - base] += H01[p];
                 }
                 for (m, basis) in [(i, H10), (i + 1, H11)] {
                     let (idx, sw) = slope_weights(&nodes, m);
                     for (node, w) in idx.into_iter().zip(sw) {
                         for p in 0..4 {
-                            c[node - base][p] += basis[p] * h * w;
+                            c[p][node - base] += basis[p] * h * w;
                         }
                     }
                 }
-                (base, c)
+                Cell {
+                    start: nodes[i],
+                    end: nodes[i + 1],
+                    inv_width: 1.0 / h,
+                    base,
+                    c,
+                }
             })
             .collect();
         let narrowest = nodes.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
@@ -71,8 +90,9 @@ impl Axis {
             })
             .collect();
         Self {
+            first: nodes[0],
+            last_bucket: count as f64,
             nodes,
-            inv_width,
             cells,
             bucket,
             inv_bucket,
@@ -81,29 +101,38 @@ impl Axis {
 
     /// The cell i with a[i] ≤ t < a[i+1], clamped to the grid.
     #[inline(always)]
-    fn cell(&self, t: f64) -> usize {
-        let n = self.nodes.len();
-        let b = ((t - self.nodes[0]) * self.inv_bucket).clamp(0.0, (self.bucket.len() - 1) as f64) as usize;
+    fn cell(&self, t: f64) -> &Cell {
+        let last = self.cells.len() - 1;
+        let b = ((t - self.first) * self.inv_bucket).clamp(0.0, self.last_bucket) as usize;
         let mut i = self.bucket[b];
         // a bucket is no wider than a cell: at most a step or two onwards
-        while i + 2 < n && t >= self.nodes[i + 1] {
+        while i < last && t >= self.cells[i].end {
             i += 1;
         }
-        while i > 0 && t < self.nodes[i] {
+        while i > 0 && t < self.cells[i].start {
             i -= 1;
         }
-        i
+        &self.cells[i]
     }
 
-    /// Four weights of the cubic Hermite interpolant over the nodes `base .. base + 4`.
+    /// The cell of `t`, its local coordinate τ ∈ [0, 1] (outside it when `t` is outside the
+    /// axis), the first stencil node and the weight coefficients (see `cells`).
+    #[inline(always)]
+    pub(crate) fn locate(&self, t: f64) -> (f64, usize, &[[f64; 4]; 4]) {
+        let cell = self.cell(t);
+        let tau = (t - cell.start) * cell.inv_width;
+        (tau, cell.base, &cell.c)
+    }
+
+    /// Four weights of the cubic Hermite interpolant over the nodes `base .. base + 4`, each
+    /// by the Horner scheme ((c₃τ + c₂)τ + c₁)τ + c₀ with fused multiply-adds — the operations
+    /// of the AVX path, so the same bits.
     #[inline(always)]
     pub(crate) fn weights(&self, t: f64) -> (usize, [f64; 4]) {
-        let i = self.cell(t);
-        let tau = (t - self.nodes[i]) * self.inv_width[i];
-        let (base, c) = &self.cells[i];
+        let (tau, base, [c0, c1, c2, c3]) = self.locate(t);
         // written out: `array::map` stayed out of line in the lane loop (measured)
-        let poly = |k: &[f64; 4]| k[0] + tau * (k[1] + tau * (k[2] + tau * k[3]));
-        (*base, [poly(&c[0]), poly(&c[1]), poly(&c[2]), poly(&c[3])])
+        let w = |j: usize| c3[j].mul_add(tau, c2[j]).mul_add(tau, c1[j]).mul_add(tau, c0[j]);
+        (base, [w(0), w(1), w(2), w(3)])
     }
 }
 

@@ -20,6 +20,10 @@
 //! four weights per axis computed once per evaluation. It is not monotone: it can overshoot
 //! the node values near a sharp gradient by a fraction of the local second difference.
 //!
+//! The sums are evaluated with fused multiply-adds (`f64::mul_add`) in a fixed order; where
+//! the CPU has AVX and FMA the velocity's three components are summed in one 256-bit register
+//! with the same operations, so the bits are the same on every path and every platform.
+//!
 //! ## Placement and the outside
 //! The grid is placed in the global frame by [`GridPlacement`]: global = origin + R_y(heading)
 //! · local (R_y of docs/MODEL.md §7), so one grid computed for a building can be turned with it.
@@ -29,6 +33,9 @@
 //! the ground (y ≤ the background's base) does not blend.
 
 use super::axis::Axis;
+#[cfg(all(test, target_arch = "x86_64"))]
+use super::grid_data::velocity_avx;
+use super::grid_data::{avx_available, GridData};
 use super::profile::BoundaryLayer;
 use super::{smoothstep, LocalTurbulence};
 use crate::error::{finite, finite_vec, non_negative, GridError, Result};
@@ -61,18 +68,6 @@ impl Default for GridPlacement {
     }
 }
 
-/// The node data of a grid, shared between clones.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct GridData {
-    pub(super) x: Axis,
-    pub(super) y: Axis,
-    pub(super) z: Axis,
-    /// u per node, index (i · n_y + j) · n_z + k.
-    pub(super) velocity: Vec<[f64; 3]>,
-    pub(super) k: Option<Vec<f64>>,
-    pub(super) epsilon: Option<Vec<f64>>,
-}
-
 /// A gridded mean wind field. Cloning shares the node data.
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -82,6 +77,28 @@ pub struct GriddedField {
     placement: GridPlacement,
     background: Option<BoundaryLayer>,
     source: Option<PathBuf>,
+    /// The local box in which the blend weight is exactly 1 (kept by `refresh_core`).
+    core: CoreBox,
+}
+
+/// A closed local box, [lo, hi] per axis.
+#[derive(Debug, Clone, Copy)]
+struct CoreBox {
+    lo: DVec3,
+    hi: DVec3,
+}
+
+impl CoreBox {
+    #[inline(always)]
+    fn holds(&self, p: DVec3) -> bool {
+        // `&`, not `&&`: six compares and no branch between them
+        (p.x >= self.lo.x)
+            & (p.x <= self.hi.x)
+            & (p.y >= self.lo.y)
+            & (p.y <= self.hi.y)
+            & (p.z >= self.lo.z)
+            & (p.z <= self.hi.z)
+    }
 }
 
 impl PartialEq for GriddedField {
@@ -126,64 +143,6 @@ impl From<GriddedField> for GridSpec {
     }
 }
 
-impl GridData {
-    #[inline]
-    fn index(&self, i: usize, j: usize, k: usize) -> usize {
-        (i * self.y.len() + j) * self.z.len() + k
-    }
-
-    fn contains(&self, p: DVec3) -> bool {
-        let inside = |a: &[f64], t: f64| a[0] <= t && t <= a[a.len() - 1];
-        inside(&self.x, p.x) && inside(&self.y, p.y) && inside(&self.z, p.z)
-    }
-
-    /// Weights of the 4 × 4 × 4 stencil at local position `p` (inside the box).
-    #[inline]
-    fn stencil(&self, p: DVec3) -> ([usize; 3], [[f64; 4]; 3]) {
-        let (bx, wx) = self.x.weights(p.x);
-        let (by, wy) = self.y.weights(p.y);
-        let (bz, wz) = self.z.weights(p.z);
-        ([bx, by, bz], [wx, wy, wz])
-    }
-
-    /// Σ w_a w_b w_c f over the stencil, for `N` channels.
-    #[inline(always)]
-    ///
-    /// `line(i)` gives the four nodes i … i + 3 of a z-line at once (for the velocity one slice
-    /// of the node array: a single bounds check per line, measured 6–8 % faster per flight in
-    /// a gridded field than reading node by node).
-    fn interpolate<const N: usize>(&self, p: DVec3, line: impl Fn(usize) -> [[f64; N]; 4]) -> [f64; N] {
-        let ([bx, by, bz], [wx, wy, wz]) = self.stencil(p);
-        let mut out = [0.0; N];
-        for (a, &wa) in wx.iter().enumerate() {
-            let mut plane = [0.0; N];
-            for (b, &wb) in wy.iter().enumerate() {
-                let [v0, v1, v2, v3] = line(self.index(bx + a, by + b, bz));
-                for ch in 0..N {
-                    let line = wz[0] * v0[ch] + wz[1] * v1[ch] + wz[2] * v2[ch] + wz[3] * v3[ch];
-                    plane[ch] += wb * line;
-                }
-            }
-            for ch in 0..N {
-                out[ch] += wa * plane[ch];
-            }
-        }
-        out
-    }
-
-    /// Distance from `p` to the nearest blending face of the box (∞ far inside), m.
-    fn inner_distance(&self, p: DVec3, ground: f64) -> f64 {
-        let d = |a: &[f64], t: f64| (t - a[0]).min(a[a.len() - 1] - t);
-        let (ny, y0) = (self.y.len(), self.y[0]);
-        let dy = if y0 <= ground {
-            self.y[ny - 1] - p.y
-        } else {
-            d(&self.y, p.y)
-        };
-        d(&self.x, p.x).min(d(&self.z, p.z)).min(dy)
-    }
-}
-
 impl GriddedField {
     /// A field from its axes and node velocities (normalised), with optional k and ε per node
     /// (index (i · n_y + j) · n_z + k, z fastest), placed at the origin with no background.
@@ -225,7 +184,8 @@ impl GriddedField {
             x: Axis::new(x),
             y: Axis::new(y),
             z: Axis::new(z),
-            velocity,
+            velocity: velocity.into_iter().map(|[u, v, w]| [u, v, w, 0.0]).collect(),
+            avx: avx_available(),
             k,
             epsilon,
         };
@@ -267,7 +227,7 @@ impl GriddedField {
             }
         };
         for (idx, v) in data.velocity.iter().enumerate() {
-            for (c, name) in v.iter().zip(["u", "v", "w"]) {
+            for (c, name) in v[..3].iter().zip(["u", "v", "w"]) {
                 check(name, idx, *c)?;
             }
         }
@@ -283,7 +243,12 @@ impl GriddedField {
             placement: GridPlacement::default(),
             background: None,
             source: None,
-        })
+            core: CoreBox {
+                lo: DVec3::ZERO,
+                hi: DVec3::ZERO,
+            },
+        }
+        .refresh_core())
     }
 
     /// Samples any field's normalised velocity (and its turbulence, when it has k everywhere)
@@ -313,7 +278,7 @@ impl GriddedField {
     pub fn placed(mut self, placement: GridPlacement) -> Result<Self> {
         self.placement = placement;
         self.validate()?;
-        Ok(self)
+        Ok(self.refresh_core())
     }
 
     /// The same field with `background` outside the grid (None: uniform (1, 0, 0)).
@@ -323,7 +288,37 @@ impl GriddedField {
     pub fn with_background(mut self, background: Option<BoundaryLayer>) -> Result<Self> {
         self.background = background;
         self.validate()?;
-        Ok(self)
+        Ok(self.refresh_core())
+    }
+
+    /// Recomputes the core box: the local points at which [`weight`](Self::weight) is exactly
+    /// 1, shrunk by a margin of 10⁻⁹ of the coordinates' size so that every point it holds has
+    /// d ≥ blend in floating point too (a point in the margin takes the exact path). Without a
+    /// blend it is the grid's box itself.
+    fn refresh_core(mut self) -> Self {
+        let d = &self.data;
+        let blend = self.placement.blend;
+        let ground = self.ground();
+        let face = |a: &[f64], skip_low: bool| {
+            let (a0, a1) = (a[0], a[a.len() - 1]);
+            if blend == 0.0 {
+                return (a0, a1);
+            }
+            let margin = 1e-9 * (1.0 + a0.abs() + a1.abs() + blend);
+            let lo = if skip_low { a0 } else { a0 + blend + margin };
+            (lo, a1 - blend - margin)
+        };
+        let (x, y, z) = (face(&d.x, false), face(&d.y, d.y[0] <= ground), face(&d.z, false));
+        self.core = CoreBox {
+            lo: DVec3::new(x.0, y.0, z.0),
+            hi: DVec3::new(x.1, y.1, z.1),
+        };
+        self
+    }
+
+    /// The ground height in the grid frame (−∞ without a background).
+    fn ground(&self) -> f64 {
+        self.background.map_or(f64::NEG_INFINITY, |b| b.base_height) - self.placement.origin.y
     }
 
     pub(super) fn with_source(mut self, path: &Path) -> Self {
@@ -339,9 +334,9 @@ impl GriddedField {
     pub fn axes(&self) -> (&[f64], &[f64], &[f64]) {
         (&self.data.x, &self.data.y, &self.data.z)
     }
-    /// The node velocities, z fastest.
-    pub fn node_velocities(&self) -> &[[f64; 3]] {
-        &self.data.velocity
+    /// The node velocities (normalised), z fastest.
+    pub fn node_velocities(&self) -> impl ExactSizeIterator<Item = [f64; 3]> + '_ {
+        self.data.velocity.iter().map(|&[u, v, w, _]| [u, v, w])
     }
     /// Node k/U_ref², if present.
     pub fn node_k(&self) -> Option<&[f64]> {
@@ -398,8 +393,7 @@ impl GriddedField {
         if blend == 0.0 {
             return 1.0;
         }
-        let ground = self.background.map_or(f64::NEG_INFINITY, |b| b.base_height) - self.placement.origin.y;
-        let d = self.data.inner_distance(p, ground);
+        let d = self.data.inner_distance(p, self.ground());
         // smoothstep is exactly 1 from d = blend on: no division away from the faces
         if d >= blend {
             return 1.0;
@@ -411,14 +405,16 @@ impl GriddedField {
     #[inline(always)]
     pub fn velocity(&self, position: DVec3, _time: f64) -> DVec3 {
         let p = self.to_local(position);
+        if self.core.holds(p) {
+            // inside the box, weight exactly 1: the common case, without the blend's distances
+            let [u, v, w, _] = self.data.interpolate_velocity(p);
+            return self.to_global(DVec3::new(u, v, w));
+        }
         if !self.data.contains(p) {
             return self.background_velocity(position);
         }
-        let v = self.data.interpolate(p, |i| {
-            let l: &[[f64; 3]; 4] = self.data.velocity[i..i + 4].try_into().expect("four nodes");
-            *l
-        });
-        let grid = self.to_global(DVec3::from_array(v));
+        let [u, v, w, _] = self.data.interpolate_velocity(p);
+        let grid = self.to_global(DVec3::new(u, v, w));
         let w = self.weight(p);
         if w == 1.0 {
             grid

@@ -183,7 +183,8 @@ impl GriddedField {
         for &xi in x {
             for &yj in y {
                 for &zk in z {
-                    let v = d.velocity[idx];
+                    let [v0, v1, v2, _] = d.velocity[idx];
+                    let v = [v0, v1, v2];
                     s.push_str(&format!("{xi:?},{yj:?},{zk:?},{:?},{:?},{:?}", v[0], v[1], v[2]));
                     if let Some(k) = &d.k {
                         s.push_str(&format!(",{:?}", k[idx]));
@@ -354,7 +355,7 @@ mod tests {
             x.to_vec(),
             y.to_vec(),
             z.to_vec(),
-            g.node_velocities().to_vec(),
+            g.node_velocities().collect(),
             Some(k),
             Some(e),
         )
@@ -414,7 +415,7 @@ mod tests {
         let p = dir.join("c.wbg.gz");
         g.save_binary(&p, GridPrecision::F32, true).unwrap();
         let f = GriddedField::load(&p).unwrap();
-        for (a, b) in f.node_velocities().iter().zip(g.node_velocities()) {
+        for (a, b) in f.node_velocities().zip(g.node_velocities()) {
             for c in 0..3 {
                 assert_eq!(a[c], f64::from(b[c] as f32));
             }
@@ -426,9 +427,9 @@ mod tests {
         g.save_binary(&p, GridPrecision::Quantised, true).unwrap();
         let q = GriddedField::load(&p).unwrap();
         for c in 0..3 {
-            let col: Vec<f64> = g.node_velocities().iter().map(|v| v[c]).collect();
+            let col: Vec<f64> = g.node_velocities().map(|v| v[c]).collect();
             let (_, step) = quantisation(&col);
-            for (a, b) in q.node_velocities().iter().zip(g.node_velocities()) {
+            for (a, b) in q.node_velocities().zip(g.node_velocities()) {
                 assert!((a[c] - b[c]).abs() <= 0.5 * step * (1.0 + 1e-9), "{} vs {}", a[c], b[c]);
             }
         }
@@ -437,7 +438,7 @@ mod tests {
         }
         q.save_binary(&p, GridPrecision::Quantised, true).unwrap();
         let q2 = GriddedField::load(&p).unwrap();
-        for (a, b) in q2.node_velocities().iter().zip(q.node_velocities()) {
+        for (a, b) in q2.node_velocities().zip(q.node_velocities()) {
             for c in 0..3 {
                 assert!((a[c] - b[c]).abs() < 1e-12);
             }

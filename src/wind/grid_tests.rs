@@ -211,3 +211,101 @@ fn turbulence_is_interpolated() {
     assert_relative_eq!(t.epsilon.unwrap(), 0.125, max_relative = 1e-12);
     assert!(g.turbulence(DVec3::new(-1.0, 1.0, 1.0)).is_none());
 }
+
+/// Points spread over and around a grid's box (x ∈ [0, 10], y ∈ [0, 5], z ∈ [−4, 4] for
+/// [`analytic`]), with exact node coordinates and cell faces among them.
+fn probe_points(g: &GriddedField, n: usize) -> Vec<DVec3> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut r = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (x, y, z) = g.axes();
+    let mut pts: Vec<DVec3> = (0..n)
+        .map(|_| DVec3::new(-0.5 + 11.0 * r(), -0.5 + 6.0 * r(), -4.5 + 9.0 * r()))
+        .collect();
+    // every node itself, on the faces and inside
+    for (i, &xi) in x.iter().enumerate() {
+        pts.push(DVec3::new(xi, y[i % y.len()], z[(3 * i) % z.len()]));
+    }
+    pts
+}
+
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn the_avx_sum_gives_the_bits_of_the_scalar_sum() {
+    if !avx_available() {
+        eprintln!("no AVX and FMA on this CPU: only the scalar path exists here");
+        return;
+    }
+    let g = analytic(9, smooth);
+    let d = g.data();
+    let mut checked = 0;
+    for p in probe_points(&g, 20_000) {
+        if !d.contains(p) {
+            continue;
+        }
+        let scalar = d.interpolate(p, |i| *d.velocity_line(i));
+        // SAFETY: AVX and FMA were detected just now.
+        let avx = unsafe { velocity_avx(d, p) };
+        assert_eq!(scalar.map(f64::to_bits), avx.map(f64::to_bits), "at {p}");
+        checked += 1;
+    }
+    assert!(checked > 5_000, "{checked} points inside");
+}
+
+#[test]
+fn the_core_box_holds_only_points_of_weight_one() {
+    // blend 1.5 m, with and without a ground face (a background based at y = 0)
+    for background in [None, Some(BoundaryLayer::open_country(3.0).unwrap())] {
+        let g = analytic(9, smooth)
+            .placed(GridPlacement {
+                blend: 1.5,
+                ..Default::default()
+            })
+            .unwrap()
+            .with_background(background)
+            .unwrap();
+        let (mut core, mut exact_one) = (0, 0);
+        for p in probe_points(&g, 20_000) {
+            let one = g.data.contains(p) && g.weight(p) == 1.0;
+            exact_one += usize::from(one);
+            if g.core.holds(p) {
+                assert!(one, "{p} is in the core but has weight {}", g.weight(p));
+                core += 1;
+            }
+        }
+        // the margin (about 1e-8 m here) loses at most the odd point
+        assert!(exact_one - core <= 2, "core {core}, weight one {exact_one}");
+        assert!(core > 1_000);
+    }
+    // no blend: the core is the box
+    let g = analytic(9, smooth);
+    for p in probe_points(&g, 5_000) {
+        assert_eq!(g.core.holds(p), g.data.contains(p), "{p}");
+    }
+}
+
+#[test]
+fn a_cell_lookup_finds_the_cell_of_a_search() {
+    let g = analytic(13, smooth);
+    for axis in [&g.data.x, &g.data.y, &g.data.z] {
+        let (a0, a1) = (axis[0], axis[axis.len() - 1]);
+        let mut ts: Vec<f64> = (0..=4000).map(|i| a0 + (a1 - a0) * i as f64 / 4000.0).collect();
+        ts.extend(axis.iter().copied());
+        ts.extend(axis.iter().map(|&a| a.next_down()));
+        ts.extend(axis.iter().map(|&a| a.next_up()));
+        for t in ts.into_iter().filter(|t| (a0..=a1).contains(t)) {
+            let cell = axis.partition_point(|&v| v <= t).clamp(1, axis.len() - 1) - 1;
+            let (tau, base, _) = axis.locate(t);
+            assert_eq!(base, cell.saturating_sub(1).min(axis.len() - 4), "t = {t}");
+            let expected = (t - axis[cell]) / (axis[cell + 1] - axis[cell]);
+            assert!(
+                (tau - expected).abs() < 1e-12 && (-1e-12..=1.0 + 1e-12).contains(&tau),
+                "t = {t}: τ {tau}, {expected}"
+            );
+        }
+    }
+}

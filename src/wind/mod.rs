@@ -36,6 +36,7 @@
 
 mod axis;
 mod grid;
+mod grid_data;
 mod grid_io;
 mod profile;
 mod surface_pressure;

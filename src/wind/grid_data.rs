@@ -1,0 +1,168 @@
+//! The node data of a [`GriddedField`](super::GriddedField) and its tensor-product cubic
+//! Hermite sum (see the `grid` module docs): 4 × 4 × 4 nodes weighted by the four weights of
+//! each axis, Σ w_a w_b w_c f_abc, in scalar arithmetic or, for the velocity, with the three
+//! channels in one AVX register (the same bits).
+
+use super::axis::Axis;
+use glam::DVec3;
+
+/// The node data of a grid, shared between clones.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct GridData {
+    pub(crate) x: Axis,
+    pub(crate) y: Axis,
+    pub(crate) z: Axis,
+    /// u per node, index (i · n_y + j) · n_z + k, padded with a zero fourth channel so that
+    /// the interpolation's three channels run as one 4-wide vector (the same operations in the
+    /// same order per channel, so the same bits as three scalar sums).
+    pub(crate) velocity: Vec<[f64; 4]>,
+    /// Whether the CPU has AVX (detected when built): the velocity is then summed in AVX.
+    pub(crate) avx: bool,
+    pub(crate) k: Option<Vec<f64>>,
+    pub(crate) epsilon: Option<Vec<f64>>,
+}
+
+impl GridData {
+    #[inline]
+    pub(super) fn index(&self, i: usize, j: usize, k: usize) -> usize {
+        (i * self.y.len() + j) * self.z.len() + k
+    }
+
+    pub(super) fn contains(&self, p: DVec3) -> bool {
+        let inside = |a: &[f64], t: f64| a[0] <= t && t <= a[a.len() - 1];
+        inside(&self.x, p.x) && inside(&self.y, p.y) && inside(&self.z, p.z)
+    }
+
+    /// Weights of the 4 × 4 × 4 stencil at local position `p` (inside the box).
+    #[inline(always)]
+    pub(super) fn stencil(&self, p: DVec3) -> ([usize; 3], [[f64; 4]; 3]) {
+        let (bx, wx) = self.x.weights(p.x);
+        let (by, wy) = self.y.weights(p.y);
+        let (bz, wz) = self.z.weights(p.z);
+        ([bx, by, bz], [wx, wy, wz])
+    }
+
+    /// Σ w_a w_b w_c f over the stencil, for `N` channels.
+    ///
+    /// `line(i)` gives the four nodes i … i + 3 of a z-line at once (one bounds check per
+    /// line). Per channel the order of the operations is fixed, with fused multiply-adds:
+    /// line = fma(w₃, v₃, fma(w₂, v₂, fma(w₁, v₁, w₀v₀))), plane = fma(w_b, line_b, plane)
+    /// from 0 over b, out = fma(w_a, plane_a, out) from 0 over a — the order that
+    /// [`velocity_avx`] keeps, so that both give the same bits.
+    #[inline(always)]
+    pub(super) fn interpolate<const N: usize>(&self, p: DVec3, line: impl Fn(usize) -> [[f64; N]; 4]) -> [f64; N] {
+        let ([bx, by, bz], [wx, wy, wz]) = self.stencil(p);
+        let mut out = [0.0; N];
+        for (a, &wa) in wx.iter().enumerate() {
+            let mut plane = [0.0; N];
+            for (b, &wb) in wy.iter().enumerate() {
+                let [v0, v1, v2, v3] = line(self.index(bx + a, by + b, bz));
+                for ch in 0..N {
+                    let line = wz[3].mul_add(v3[ch], wz[2].mul_add(v2[ch], wz[1].mul_add(v1[ch], wz[0] * v0[ch])));
+                    plane[ch] = wb.mul_add(line, plane[ch]);
+                }
+            }
+            for ch in 0..N {
+                out[ch] = wa.mul_add(plane[ch], out[ch]);
+            }
+        }
+        out
+    }
+
+    /// The four nodes i … i + 3 of a z-line of the velocity.
+    #[inline(always)]
+    pub(super) fn velocity_line(&self, i: usize) -> &[[f64; 4]; 4] {
+        self.velocity[i..i + 4].try_into().expect("four nodes")
+    }
+
+    /// The interpolated (padded) velocity at local `p`: [`interpolate`](Self::interpolate)
+    /// in one 4-wide AVX register when the CPU has AVX, else in scalar arithmetic; the
+    /// same bits either way (tested).
+    #[inline(always)]
+    pub(super) fn interpolate_velocity(&self, p: DVec3) -> [f64; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: `avx` is true only when `is_x86_feature_detected!("avx")` said so.
+            return unsafe { velocity_avx(self, p) };
+        }
+        self.interpolate(p, |i| *self.velocity_line(i))
+    }
+
+    /// Distance from `p` to the nearest blending face of the box (∞ far inside), m.
+    pub(super) fn inner_distance(&self, p: DVec3, ground: f64) -> f64 {
+        let d = |a: &[f64], t: f64| (t - a[0]).min(a[a.len() - 1] - t);
+        let (ny, y0) = (self.y.len(), self.y[0]);
+        let dy = if y0 <= ground {
+            self.y[ny - 1] - p.y
+        } else {
+            d(&self.y, p.y)
+        };
+        d(&self.x, p.x).min(d(&self.z, p.z)).min(dy)
+    }
+}
+
+/// Whether the CPU has AVX.
+pub(super) fn avx_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// [`GridData::interpolate`] of the padded velocity with the four channels in one AVX
+/// register: the same multiplications and additions in the same order per channel (Rust
+/// does not contract them into FMAs), so the same bits as the scalar sum. Inlined into the
+/// Monte Carlo engine's AVX2 lane loop; a call elsewhere.
+///
+/// # Safety
+/// The CPU must have AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,fma")]
+pub(super) unsafe fn velocity_avx(d: &GridData, p: DVec3) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    // the four weights of an axis in one register: the Horner scheme of `Axis::weights`
+    let weights = |axis: &super::axis::Axis, t: f64| {
+        let (tau, base, c) = axis.locate(t);
+        // SAFETY: each load reads the four f64 of one row of `c`.
+        let [c0, c1, c2, c3] = c.each_ref().map(|r| unsafe { _mm256_loadu_pd(r.as_ptr()) });
+        let tau = _mm256_set1_pd(tau);
+        (
+            base,
+            _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(c3, tau, c2), tau, c1), tau, c0),
+        )
+    };
+    let spread = |w: __m256d| {
+        let mut a = [0.0; 4];
+        // SAFETY: the store writes the four f64 of `a`.
+        unsafe { _mm256_storeu_pd(a.as_mut_ptr(), w) };
+        a.map(|x| _mm256_set1_pd(x))
+    };
+    let (bx, wx) = weights(&d.x, p.x);
+    let (by, wy) = weights(&d.y, p.y);
+    let (bz, wz) = weights(&d.z, p.z);
+    let (wx, wy, wz) = (spread(wx), spread(wy), spread(wz));
+    let mut out = _mm256_setzero_pd();
+    for (a, &wa) in wx.iter().enumerate() {
+        let mut plane = _mm256_setzero_pd();
+        for (b, &wb) in wy.iter().enumerate() {
+            let l = d.velocity_line(d.index(bx + a, by + b, bz));
+            // SAFETY: each load reads the four f64 of one `[f64; 4]` of `l`.
+            let v = l.each_ref().map(|n| unsafe { _mm256_loadu_pd(n.as_ptr()) });
+            let line = _mm256_fmadd_pd(
+                wz[3],
+                v[3],
+                _mm256_fmadd_pd(wz[2], v[2], _mm256_fmadd_pd(wz[1], v[1], _mm256_mul_pd(wz[0], v[0]))),
+            );
+            plane = _mm256_fmadd_pd(wb, line, plane);
+        }
+        out = _mm256_fmadd_pd(wa, plane, out);
+    }
+    let mut r = [0.0; 4];
+    // SAFETY: the store writes the four f64 of `r`.
+    unsafe { _mm256_storeu_pd(r.as_mut_ptr(), out) };
+    r
+}
