@@ -3,6 +3,7 @@
 
 use super::{ChunkSummary, MonteCarlo, Summarised, Summary, BATCH, TASK, WINDOW};
 use crate::aero::CoefficientModel;
+use crate::error::{Error, Result};
 use crate::gust::GustSpec;
 use crate::simulation::Simulation;
 use crate::wind_speed::WindSpeedSampler;
@@ -26,7 +27,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         proto: &Simulation<GustSpec, &C>,
         range: Range<u64>,
         fold: &Mutex<Fold<'_, '_, C, W, T, K>>,
-        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) + Sync),
+        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) -> Result<()> + Sync),
     ) {
         let workers = self.workers();
         // one thread: long tasks (a lane that empties refills from the same task)
@@ -56,7 +57,16 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 let a = range.start + k * task;
                 let b = (a + task).min(range.end);
                 let mut part = Vec::with_capacity((b - a) as usize);
-                fly(&mut sims, a..b, &mut part);
+                if let Err(e) = fly(&mut sims, a..b, &mut part) {
+                    // not a flight's failure: the run ends with it (the first one seen);
+                    // the flag is set under the lock, as in `WakeOnPanic`
+                    let mut f = lock(fold);
+                    f.error.get_or_insert(e);
+                    abort.store(true, Ordering::Relaxed);
+                    drop(f);
+                    room.notify_all();
+                    return;
+                }
                 if lock(fold).deposit(k, a, part) {
                     room.notify_all();
                 }
@@ -92,6 +102,8 @@ pub(super) struct Fold<'m, 's, C, W, T, K> {
     done: u64,
     /// Progress is reported when `done` reaches this (every [`BATCH`] flights, and at the end).
     next_report: u64,
+    /// An error that ended the run (not a flight's failure).
+    error: Option<Error>,
 }
 
 impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K> {
@@ -106,6 +118,7 @@ impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K
             current: None,
             done: 0,
             next_report: BATCH,
+            error: None,
         }
     }
 
@@ -146,11 +159,15 @@ impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K
         }
     }
 
-    /// Pushes the last chunk.
-    pub(super) fn finish(mut self) {
+    /// Pushes the last chunk, or returns the error that ended the run.
+    pub(super) fn finish(mut self) -> Result<()> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
         if let Some(c) = self.current.take() {
             self.summary.push_chunk(c);
         }
+        Ok(())
     }
 }
 
@@ -172,6 +189,56 @@ impl<X> Drop for WakeOnPanic<'_, X> {
             self.0.store(true, Ordering::Relaxed);
             drop(held);
             self.1.notify_all();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::montecarlo::Record;
+    use crate::scenario::kordi_paper_scenario;
+
+    #[test]
+    fn an_error_that_is_not_a_flight_failure_ends_the_run_with_it() {
+        // task 5 of 40 fails with an error no FailureKind stands for; the others fly (and wait
+        // for task 5's fold): the run must return that error on every thread count, not hang
+        let bad = Error::FlightOver { time: 1.25 };
+        for threads in [1, 2, 3] {
+            let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+                .flights(40 * TASK)
+                .threads(threads)
+                .build()
+                .unwrap();
+            assert_eq!(crate::montecarlo::FailureKind::of(&bad), None);
+            let proto = mc.simulation().unwrap();
+            let mut summary = Summary::new(mc.chunk_size);
+            let fold = Mutex::new(Fold::new(&mc, 0..40 * TASK, &mut summary, |_: &mut Vec<Record<()>>| {}));
+            let result = mc
+                .in_pool(|| {
+                    mc.stream(
+                        &proto,
+                        0..40 * TASK,
+                        &fold,
+                        &|_: &mut [_; 1], r: Range<u64>, out: &mut Vec<Record<()>>| {
+                            if r.start <= 5 * TASK && 5 * TASK < r.end {
+                                return Err(bad.clone());
+                            }
+                            out.extend(r.map(|_| Record {
+                                result: Err(crate::montecarlo::FailureKind::TimeLimit),
+                                extra: (),
+                            }));
+                            Ok(())
+                        },
+                    )
+                })
+                .unwrap();
+            let () = result;
+            assert_eq!(
+                fold.into_inner().unwrap().finish(),
+                Err(bad.clone()),
+                "{threads} threads"
+            );
         }
     }
 }

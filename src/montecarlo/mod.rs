@@ -27,12 +27,13 @@ pub use builder::{Lanes, MonteCarloBuilder};
 use fold::Fold;
 
 pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
+use summary::Landing;
 pub use summary::{ChunkSummary, QuantityMoments, QuantityStats, Summary, SummaryStats, Tally};
 
 use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::error::{Error, Result};
 use crate::gust::GustSpec;
-use crate::impact::{Contact, Surface};
+use crate::impact::Contact;
 #[cfg(target_arch = "x86_64")]
 use crate::lanes::F4;
 use crate::lanes::{Pack, F2};
@@ -162,50 +163,22 @@ trait Summarised {
     fn push_to(&self, c: &mut ChunkSummary);
 }
 
-impl Summarised for Record {
-    #[inline]
-    fn push_to(&self, c: &mut ChunkSummary) {
-        match *self {
-            Record::Landed { wind_speed, contact } => {
-                let (p, v) = (contact.position, contact.velocity);
-                c.push_landed(
-                    contact.surface != Surface::Ground,
-                    wind_speed,
-                    contact.time,
-                    p.x,
-                    p.z,
-                    v.length(),
-                    v.x,
-                )
-            }
-            Record::Failed(k) => c.push_failed(k),
-        }
-    }
+/// The record of one flight: its [`Landing`] (computed once) or its failure, with what else
+/// the caller keeps of it (`()` for summaries, the [`FlightOutcome`] for full runs).
+#[derive(Debug, Clone)]
+pub(crate) struct Record<X> {
+    pub(crate) result: std::result::Result<Landing, FailureKind>,
+    pub(crate) extra: X,
 }
 
-impl Summarised for std::result::Result<FlightOutcome, FlightFailure> {
+impl<X> Summarised for Record<X> {
     #[inline]
     fn push_to(&self, c: &mut ChunkSummary) {
-        match self {
-            Ok(o) => c.push_landed(
-                o.surface != Surface::Ground,
-                o.wind_speed,
-                o.flight_time,
-                o.landing.x,
-                o.landing.z,
-                o.impact_velocity.length(),
-                o.impact_velocity.x,
-            ),
-            Err(f) => c.push_failed(f.kind),
+        match &self.result {
+            Ok(landing) => c.push_landed(landing),
+            Err(k) => c.push_failed(*k),
         }
     }
-}
-
-/// Compact per-flight record used for summaries (no allocation).
-#[derive(Debug, Clone, Copy)]
-enum Record {
-    Landed { wind_speed: f64, contact: Contact },
-    Failed(FailureKind),
 }
 
 impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
@@ -229,22 +202,27 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight
     /// that failed before its first step (with the sampled V_H).
     #[inline]
-    fn begin(&self, sim: &mut Simulation<GustSpec, &C>, index: u64) -> std::result::Result<f64, (FailureKind, f64)> {
+    ///
+    /// The outer error is one that is not a property of the flight ([`FailureKind::of`] has no
+    /// kind for it): it ends the run.
+    fn begin(
+        &self,
+        sim: &mut Simulation<GustSpec, &C>,
+        index: u64,
+    ) -> std::result::Result<f64, std::result::Result<(FailureKind, f64), Error>> {
         let mut rng = flight_rng(self.seed, index);
         let v_h = self.wind_speed.sample_speed(&mut rng);
         if !(v_h.is_finite() && v_h > 0.0) {
-            return Err((FailureKind::InvalidWindSpeed, v_h));
+            return Err(Ok((FailureKind::InvalidWindSpeed, v_h)));
         }
         let wind = MeanWind {
             reference_speed: v_h,
             flight_wind_ratio: self.scenario.flight_wind_ratio,
         };
-        sim.restart(self.scenario.initial_state, wind, rng)
-            .map_err(|e| match e {
-                Error::TimeStepTooLarge { .. } => (FailureKind::TimeStepTooLarge, v_h),
-                _ => (FailureKind::InvalidWindSpeed, v_h),
-            })?;
-        Ok(v_h)
+        match sim.restart(self.scenario.initial_state, wind, rng) {
+            Ok(()) => Ok(v_h),
+            Err(e) => Err(FailureKind::of(&e).map(|k| (k, v_h)).ok_or(e)),
+        }
     }
 
     /// Flies the flights of `range` `N` at a time on `sims`, their derivatives evaluated
@@ -252,7 +230,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// ends takes the next index, and the last flights of the range, once there are fewer
     /// than `N`, fly alone. Each flight's result is the one it has flown alone (bit for bit),
     /// so the lane width never changes results. `make(sim, index, result)` turns each ended
-    /// flight into a `T`; `out` gets them in index order.
+    /// flight into a `T`; `out` gets them in index order. An error that is not a flight's
+    /// failure ([`FailureKind::of`]) is returned as it is, and ends the run.
     #[inline(always)]
     fn fly_range<L: Pack<N> + FlightLane, const N: usize, T, M: MeanWindOf>(
         &self,
@@ -260,7 +239,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         range: Range<u64>,
         out: &mut Vec<T>,
         make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
-    ) {
+    ) -> Result<()> {
         let start = range.start;
         let mut slots: Vec<Option<T>> = (start..range.end).map(|_| None).collect();
         let mut next = start;
@@ -273,7 +252,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                     next += 1;
                     match self.begin(sim, i) {
                         Ok(v_h) => *lane = Some((i, v_h)),
-                        Err(e) => slots[(i - start) as usize] = Some(make(sim, i, Err(e))),
+                        Err(Ok(failed)) => slots[(i - start) as usize] = Some(make(sim, i, Err(failed))),
+                        Err(Err(e)) => return Err(e),
                     }
                 }
             }
@@ -294,8 +274,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 let (i, v_h) = lanes[j].take().expect("an active lane");
                 let flown = match flown {
                     Ok(c) => Ok((v_h, c)),
-                    Err(Error::TimeLimit { .. }) => Err((FailureKind::TimeLimit, v_h)),
-                    Err(_) => Err((FailureKind::NonFinite, v_h)),
+                    Err(e) => Err((FailureKind::of(&e).ok_or(e)?, v_h)),
                 };
                 slots[(i - start) as usize] = Some(make(&sims[j], i, flown));
             }
@@ -305,22 +284,24 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 .into_iter()
                 .map(|s| s.expect("every flight of the range has flown")),
         );
+        Ok(())
     }
 
-    fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, v_h: f64, c: Contact) -> FlightOutcome {
-        let (speed, momentum, kinetic_energy) = c.severity(sim.model().plate());
+    /// The full outcome of a flight that ended at `c`, with its [`Landing`] record.
+    fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, landing: &Landing, c: Contact) -> FlightOutcome {
+        let (_, momentum, kinetic_energy) = c.severity(sim.model().plate());
         FlightOutcome {
             index,
-            wind_speed: v_h,
-            flight_time: c.time,
+            wind_speed: landing.wind_speed,
+            flight_time: landing.flight_time,
             surface: c.surface,
             landing: c.position,
             surface_point: c.surface_point,
             incidence_angle: c.incidence_angle,
             impact_velocity: c.velocity,
             angular_velocity: c.angular_velocity,
-            v_mag: speed / v_h,
-            v_x: c.velocity.x / v_h,
+            v_mag: landing.v_mag,
+            v_x: landing.v_x,
             momentum,
             kinetic_energy,
             crossings: sim.crossings().iter().flatten().copied().collect(),
@@ -373,8 +354,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
                 self.fly_range::<F2, 2, T, M>(sims, r, o, &make)
             }),
         })?;
-        fold.into_inner().unwrap_or_else(|e| e.into_inner()).finish();
-        Ok(())
+        fold.into_inner().unwrap_or_else(|e| e.into_inner()).finish()
     }
 
     /// [`fly_range`](Self::fly_range) with four AVX2 lanes, compiled with AVX2.
@@ -386,7 +366,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         range: Range<u64>,
         out: &mut Vec<T>,
         make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
-    ) {
+    ) -> Result<()> {
         self.fly_range::<F4, 4, T, M>(sims, range, out, make)
     }
 
@@ -449,9 +429,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.drive(
             range,
             &mut summary,
-            |_, _, flown| match flown {
-                Ok((wind_speed, contact)) => Record::Landed { wind_speed, contact },
-                Err((kind, _)) => Record::Failed(kind),
+            |_, _, flown| Record {
+                result: flown.map(|(v_h, c)| Landing::new(v_h, &c)).map_err(|(kind, _)| kind),
+                extra: (),
             },
             |_| {},
         )?;
@@ -476,18 +456,26 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.drive(
             range,
             &mut summary,
-            |sim, i, flown| {
-                flown
-                    .map(|(v, c)| self.outcome(sim, i, v, c))
-                    .map_err(|(kind, wind_speed)| FlightFailure {
+            |sim, i, flown| match flown {
+                Ok((v_h, c)) => {
+                    let landing = Landing::new(v_h, &c);
+                    Record {
+                        result: Ok(landing),
+                        extra: Ok(self.outcome(sim, i, &landing, c)),
+                    }
+                }
+                Err((kind, wind_speed)) => Record {
+                    result: Err(kind),
+                    extra: Err(FlightFailure {
                         index: i,
                         kind,
                         wind_speed,
-                    })
+                    }),
+                },
             },
             |buf| {
                 for r in buf.drain(..) {
-                    match r {
+                    match r.extra {
                         Ok(o) => outcomes.push(o),
                         Err(f) => failures.push(f),
                     }

@@ -20,6 +20,22 @@ pub enum FailureKind {
     TimeStepTooLarge,
 }
 
+impl FailureKind {
+    /// The kind of a flight's failure for the errors that are properties of the flight (its
+    /// sampled wind or its trajectory): [`Error::TimeLimit`](crate::Error::TimeLimit),
+    /// [`Error::NonFinite`](crate::Error::NonFinite) and
+    /// [`Error::TimeStepTooLarge`](crate::Error::TimeStepTooLarge). `None` for every other
+    /// error: the Monte Carlo engine returns those as they are and ends the run.
+    pub fn of(error: &crate::Error) -> Option<FailureKind> {
+        match error {
+            crate::Error::TimeLimit { .. } => Some(FailureKind::TimeLimit),
+            crate::Error::NonFinite { .. } => Some(FailureKind::NonFinite),
+            crate::Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
+            _ => None,
+        }
+    }
+}
+
 /// A failed flight, kept with its reason (never dropped silently).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

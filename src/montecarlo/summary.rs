@@ -51,67 +51,110 @@ impl Tally {
     }
 }
 
-/// Streaming moments of the summarised quantities over a set of flights. "Landing" is the
-/// contact point: on the ground in [`ChunkSummary::moments`], on a building in
-/// [`ChunkSummary::contact_moments`].
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct QuantityMoments {
-    /// Landing x, m.
-    pub landing_x: Moments,
-    /// Landing z, m.
-    pub landing_z: Moments,
-    /// Flight time, s.
-    pub flight_time: Moments,
-    /// V̄_mag = |v|/V_H.
-    pub v_mag: Moments,
-    /// V̄_x = v_x/V_H.
-    pub v_x: Moments,
-    /// Sampled V_H of landed flights, m/s.
-    pub wind_speed: Moments,
-}
-
-/// Finished statistics of the summarised quantities of one group of flights.
+/// What the summaries take from one flight that ended on a surface, computed once per flight
+/// ([`Landing::new`]) and fed to both the chunk summary and the flight's
+/// [`FlightOutcome`](super::FlightOutcome): V̄ is normalised here and nowhere else.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct QuantityStats {
-    /// Contact x, m.
-    pub landing_x: Descriptive,
-    /// Contact z, m.
-    pub landing_z: Descriptive,
-    /// Flight time, s.
-    pub flight_time: Descriptive,
-    /// V̄_mag.
-    pub v_mag: Descriptive,
-    /// V̄_x.
-    pub v_x: Descriptive,
+pub(crate) struct Landing {
+    /// Whether the flight ended on a building target (else on the ground).
+    pub(crate) on_building: bool,
     /// Sampled V_H, m/s.
-    pub wind_speed: Descriptive,
+    pub(crate) wind_speed: f64,
+    /// Flight time, s.
+    pub(crate) flight_time: f64,
+    /// Contact point x and z, m.
+    pub(crate) x: f64,
+    pub(crate) z: f64,
+    /// V̄_mag = |v|/V_H and V̄_x = v_x/V_H at the contact.
+    pub(crate) v_mag: f64,
+    pub(crate) v_x: f64,
 }
 
-impl QuantityMoments {
-    /// Finished statistics.
-    pub fn describe(&self) -> QuantityStats {
-        QuantityStats {
-            landing_x: self.landing_x.describe(),
-            landing_z: self.landing_z.describe(),
-            flight_time: self.flight_time.describe(),
-            v_mag: self.v_mag.describe(),
-            v_x: self.v_x.describe(),
-            wind_speed: self.wind_speed.describe(),
+impl Landing {
+    /// The record of a flight of V_H `wind_speed` that ended at `contact`.
+    #[inline]
+    pub(crate) fn new(wind_speed: f64, contact: &crate::impact::Contact) -> Self {
+        let (p, v) = (contact.position, contact.velocity);
+        Self {
+            on_building: contact.surface != crate::impact::Surface::Ground,
+            wind_speed,
+            flight_time: contact.time,
+            x: p.x,
+            z: p.z,
+            v_mag: v.length() / wind_speed,
+            v_x: v.x / wind_speed,
         }
     }
+}
 
-    fn merge(&self, o: &QuantityMoments) -> QuantityMoments {
-        QuantityMoments {
-            landing_x: self.landing_x.merge(&o.landing_x),
-            landing_z: self.landing_z.merge(&o.landing_z),
-            flight_time: self.flight_time.merge(&o.flight_time),
-            v_mag: self.v_mag.merge(&o.v_mag),
-            v_x: self.v_x.merge(&o.v_x),
-            wind_speed: self.wind_speed.merge(&o.wind_speed),
+/// The summarised quantities, one line each after the record's name: `field: "doc" = value;`
+/// (`value` an expression of the [`Landing`] record `r`). Generates
+/// [`QuantityMoments`] (with its push and merge), [`QuantityStats`] and the per-quantity
+/// fields of [`SummaryStats`], so a new statistic is one line here.
+macro_rules! quantities {
+    (|$r:ident| $($field:ident: $doc:literal = $value:expr;)*) => {
+        /// Streaming moments of the summarised quantities over a set of flights. "Landing" is
+        /// the contact point: on the ground in [`ChunkSummary::moments`], on a building in
+        /// [`ChunkSummary::contact_moments`].
+        #[derive(Debug, Clone, Copy, Default, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        pub struct QuantityMoments {
+            $(#[doc = $doc] pub $field: Moments,)*
         }
-    }
+
+        /// Finished statistics of the summarised quantities of one group of flights.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        pub struct QuantityStats {
+            $(#[doc = $doc] pub $field: Descriptive,)*
+        }
+
+        /// Finished statistics of a summary. The landing statistics cover the flights that
+        /// landed on the ground (the panels that escaped every building); those that ended on
+        /// a building are in [`contacts`](Self::contacts), and their share is
+        /// [`Tally::contact_fraction`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        pub struct SummaryStats {
+            /// Counts.
+            pub tally: Tally,
+            /// Statistics of the flights that ended on a building (None when none did).
+            pub contacts: Option<QuantityStats>,
+            $(#[doc = $doc] pub $field: Descriptive,)*
+        }
+
+        impl QuantityMoments {
+            /// Finished statistics.
+            pub fn describe(&self) -> QuantityStats {
+                QuantityStats { $($field: self.$field.describe(),)* }
+            }
+
+            fn merge(&self, o: &QuantityMoments) -> QuantityMoments {
+                QuantityMoments { $($field: self.$field.merge(&o.$field),)* }
+            }
+
+            #[inline]
+            fn push(&mut self, $r: &Landing) {
+                $(self.$field.push($value);)*
+            }
+        }
+
+        impl SummaryStats {
+            fn new(tally: Tally, contacts: Option<QuantityStats>, ground: QuantityStats) -> Self {
+                Self { tally, contacts, $($field: ground.$field,)* }
+            }
+        }
+    };
+}
+
+quantities! {
+    |r|
+    landing_x: "Contact (landing) x, m." = r.x;
+    landing_z: "Contact (landing) z, m." = r.z;
+    flight_time: "Flight time, s." = r.flight_time;
+    v_mag: "V̄_mag = |v|/V_H at the contact." = r.v_mag;
+    v_x: "V̄_x = v_x/V_H at the contact." = r.v_x;
+    wind_speed: "Sampled V_H of the flights, m/s." = r.wind_speed;
 }
 
 /// Summary of the flights of one reduction chunk (a piece of `[k·C, (k+1)·C)`).
@@ -142,34 +185,19 @@ impl ChunkSummary {
         }
     }
 
-    /// Adds the next flight (index `end`) that ended on a surface (`on_building`: a target).
+    /// Adds the next flight (index `end`), which ended on a surface.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn push_landed(
-        &mut self,
-        on_building: bool,
-        wind_speed: f64,
-        time: f64,
-        x: f64,
-        z: f64,
-        speed: f64,
-        v_x: f64,
-    ) {
+    pub(crate) fn push_landed(&mut self, landing: &Landing) {
         self.end += 1;
         self.tally.flights += 1;
         self.tally.landed += 1;
-        self.tally.building_contacts += u64::from(on_building);
-        let m = if on_building {
+        self.tally.building_contacts += u64::from(landing.on_building);
+        let m = if landing.on_building {
             &mut self.contact_moments
         } else {
             &mut self.moments
         };
-        m.landing_x.push(x);
-        m.landing_z.push(z);
-        m.flight_time.push(time);
-        m.v_mag.push(speed / wind_speed);
-        m.v_x.push(v_x / wind_speed);
-        m.wind_speed.push(wind_speed);
+        m.push(landing);
     }
 
     /// Adds the next flight (index `end`) that failed.
@@ -199,30 +227,6 @@ impl ChunkSummary {
 pub struct Summary {
     chunk_size: u64,
     chunks: Vec<ChunkSummary>,
-}
-
-/// Finished statistics of a summary. The landing statistics cover the flights that landed on
-/// the ground (the panels that escaped every building); those that ended on a building are in
-/// [`contacts`](Self::contacts), and their share is [`Tally::contact_fraction`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct SummaryStats {
-    /// Counts.
-    pub tally: Tally,
-    /// Statistics of the flights that ended on a building (None when none did).
-    pub contacts: Option<QuantityStats>,
-    /// Landing x, m.
-    pub landing_x: Descriptive,
-    /// Landing z, m.
-    pub landing_z: Descriptive,
-    /// Flight time, s.
-    pub flight_time: Descriptive,
-    /// V̄_mag.
-    pub v_mag: Descriptive,
-    /// V̄_x.
-    pub v_x: Descriptive,
-    /// Sampled V_H of landed flights, m/s.
-    pub wind_speed: Descriptive,
 }
 
 impl Summary {
@@ -318,16 +322,7 @@ impl Summary {
     /// Finished statistics (mean, std, standard error, skewness, kurtosis, COV, min, max).
     pub fn totals(&self) -> SummaryStats {
         let (tally, m) = self.moments();
-        let g = m.describe();
-        SummaryStats {
-            tally,
-            contacts: (tally.building_contacts > 0).then(|| self.contact_moments().describe()),
-            landing_x: g.landing_x,
-            landing_z: g.landing_z,
-            flight_time: g.flight_time,
-            v_mag: g.v_mag,
-            v_x: g.v_x,
-            wind_speed: g.wind_speed,
-        }
+        let contacts = (tally.building_contacts > 0).then(|| self.contact_moments().describe());
+        SummaryStats::new(tally, contacts, m.describe())
     }
 }
