@@ -214,26 +214,24 @@ mod tests {
             let proto = mc.simulation().unwrap();
             let mut summary = Summary::new(mc.chunk_size);
             let fold = Mutex::new(Fold::new(&mc, 0..40 * TASK, &mut summary, |_: &mut Vec<Record<()>>| {}));
-            let result = mc
-                .in_pool(|| {
-                    mc.stream(
-                        &proto,
-                        0..40 * TASK,
-                        &fold,
-                        &|_: &mut [_; 1], r: Range<u64>, out: &mut Vec<Record<()>>| {
-                            if r.start <= 5 * TASK && 5 * TASK < r.end {
-                                return Err(bad.clone());
-                            }
-                            out.extend(r.map(|_| Record {
-                                result: Err(crate::montecarlo::FailureKind::TimeLimit),
-                                extra: (),
-                            }));
-                            Ok(())
-                        },
-                    )
-                })
-                .unwrap();
-            let () = result;
+            mc.in_pool(|| {
+                mc.stream(
+                    &proto,
+                    0..40 * TASK,
+                    &fold,
+                    &|_: &mut [_; 1], r: Range<u64>, out: &mut Vec<Record<()>>| {
+                        if r.start <= 5 * TASK && 5 * TASK < r.end {
+                            return Err(bad.clone());
+                        }
+                        out.extend(r.map(|_| Record {
+                            result: Err(crate::montecarlo::FailureKind::TimeLimit),
+                            extra: (),
+                        }));
+                        Ok(())
+                    },
+                )
+            })
+            .unwrap();
             assert_eq!(
                 fold.into_inner().unwrap().finish(),
                 Err(bad.clone()),
