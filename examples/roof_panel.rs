@@ -96,10 +96,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         let bar = ProgressBar::new(n).with_message(format!("θ_w = {dir:>4}°"));
         bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} flights")?.progress_chars("=> "));
         let b2 = bar.clone();
+        let scenario = Scenario {
+            time_step: dt,
+            ..scenario
+        };
         let mut builder = MonteCarlo::builder(scenario)
             .flights(n)
             .seed(seed)
-            .time_step(dt)
             .progress(move |d, _| b2.set_position(d));
         if let Some(t) = threads {
             builder = builder.threads(t);

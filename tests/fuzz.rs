@@ -151,13 +151,14 @@ proptest! {
     fn monte_carlo_builder_never_panics(flights in 0u64..40, chunk in 0u64..100, threads in 0usize..5, lanes in 0usize..4, h in awkward(), r in awkward()) {
         use windborne::montecarlo::{Lanes, MonteCarlo};
         let lanes = [Lanes::Auto, Lanes::One, Lanes::Two, Lanes::Four][lanes];
-        let built = MonteCarlo::builder(windborne::scenario::kordi_paper_scenario(15.0).unwrap())
+        let mut scenario = windborne::scenario::kordi_paper_scenario(15.0).unwrap();
+        scenario.time_step = h;
+        scenario.flight_wind_ratio = r;
+        let built = MonteCarlo::builder(scenario)
             .flights(flights)
             .chunk_size(chunk)
             .threads(threads)
             .lanes(lanes)
-            .time_step(h)
-            .flight_wind_ratio(r)
             .build();
         if let Ok(mc) = built {
             let _ = mc.run_summary();

@@ -4,7 +4,7 @@ use windborne::aero::{AeroCoefficients, AnalyticPlate, CoefficientModel};
 use windborne::gust::{GustSpec, StagePattern, UniformGust};
 use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
-use windborne::scenario::kordi_paper_scenario;
+use windborne::scenario::{kordi_paper_scenario, Scenario};
 use windborne::stats::describe;
 use windborne::wind_speed::WindSpeedSpec;
 
@@ -291,11 +291,23 @@ fn bad_scenario_input_is_a_typed_error() {
     }
     assert!(MonteCarlo::builder(s).build().is_err());
     assert_eq!(
-        name(MonteCarlo::builder(sc.clone()).time_step(0.0).build()),
+        name(
+            MonteCarlo::builder(Scenario {
+                time_step: 0.0,
+                ..sc.clone()
+            })
+            .build()
+        ),
         "scenario.time_step"
     );
     assert_eq!(
-        name(MonteCarlo::builder(sc.clone()).flight_wind_ratio(f64::NAN).build()),
+        name(
+            MonteCarlo::builder(Scenario {
+                flight_wind_ratio: f64::NAN,
+                ..sc.clone()
+            })
+            .build()
+        ),
         "scenario.flight_wind_ratio"
     );
     assert_eq!(

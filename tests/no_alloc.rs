@@ -91,9 +91,10 @@ fn paired_monte_carlo_allocations_do_not_grow_with_the_steps() {
     use windborne::montecarlo::MonteCarlo;
     use windborne::scenario::kordi_paper_scenario;
     let run = |h: f64, flights: u64| {
-        let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+        let mut scenario = kordi_paper_scenario(0.0).unwrap();
+        scenario.time_step = h;
+        let mc = MonteCarlo::builder(scenario)
             .flights(flights)
-            .time_step(h)
             .threads(1)
             .build()
             .unwrap();

@@ -3,7 +3,6 @@
 use super::{MonteCarlo, DEFAULT_CHUNK_SIZE};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::error::{Error, Result};
-use crate::gust::GustSpec;
 use crate::scenario::Scenario;
 use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
 use std::sync::Arc;
@@ -97,26 +96,6 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
     /// Master seed.
     pub fn seed(mut self, seed: u64) -> Self {
         self.inner.seed = seed;
-        self
-    }
-    /// RK4 step, s.
-    pub fn time_step(mut self, h: f64) -> Self {
-        self.inner.scenario.time_step = h;
-        self
-    }
-    /// Gust model.
-    pub fn gust(mut self, gust: GustSpec) -> Self {
-        self.inner.scenario.gust = gust;
-        self
-    }
-    /// Recording planes x = X_k, m.
-    pub fn planes(mut self, planes: &[f64]) -> Self {
-        self.inner.scenario.planes = planes.to_vec();
-        self
-    }
-    /// Flight-wind ratio r.
-    pub fn flight_wind_ratio(mut self, r: f64) -> Self {
-        self.inner.scenario.flight_wind_ratio = r;
         self
     }
     /// Reduction chunk size (≥ 1). Part of the reproducibility contract for summaries.

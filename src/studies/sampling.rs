@@ -41,8 +41,11 @@ pub fn gust_sampling_study<C: CoefficientModel + Clone>(
         .iter()
         .map(|&scheme| {
             let gust = UniformGust::new(base.vertical_max, base.lateral_max, scheme.pattern())?;
-            let run = MonteCarlo::builder(scenario.clone())
-                .gust(GustSpec::Uniform(gust))
+            let scenario = Scenario {
+                gust: GustSpec::Uniform(gust),
+                ..scenario.clone()
+            };
+            let run = MonteCarlo::builder(scenario)
                 .coefficients(coefficients.clone())
                 .flights(flights)
                 .seed(seed)
