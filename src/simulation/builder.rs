@@ -1,6 +1,7 @@
 //! [`SimulationBuilder`]: the inputs of one flight, validated by `build`.
 
-use super::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS, PASS_CAPACITY};
+use super::events::{FacadeLog, Ground, Planes};
+use super::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::FlightModel;
 use crate::environment::{AeroOptions, Environment};
@@ -232,7 +233,6 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
         for &x in &st.planes {
             finite("record_planes", x)?;
         }
-        let n = st.planes.len();
         let mut sim = Simulation {
             model: FlightModel::new(st.plate, st.environment, st.aero, coefficients),
             gust,
@@ -241,13 +241,13 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
             pressure: st.pressure,
             rng: st.rng,
             h: st.time_step,
-            ground: st.ground_height,
+            ground: Ground {
+                height: st.ground_height,
+            },
             t_max: st.time_limit,
-            planes: st.planes,
-            crossings: vec![None; n],
-            passes: Vec::with_capacity(PASS_CAPACITY * st.facades.len()),
+            planes: Planes::new(st.planes),
             buildings: st.buildings,
-            facades: st.facades,
+            facades: FacadeLog::new(st.facades),
             state: initial,
             step_index: 0,
             contact: None,

@@ -4,9 +4,9 @@ use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::environment::Environment;
 use crate::error::{finite, finite_vec, Error, Result};
-use crate::events::{first_root, HermiteSegment};
+use crate::events::HermiteSegment;
 use crate::gust::{GustModel, NoGust, StageClock};
-use crate::impact::{Contact, Impact, PlaneCrossing, Surface};
+use crate::impact::{Contact, Impact, PlaneCrossing};
 use crate::lanes::Pack;
 use crate::plate::Plate;
 use crate::rng::FlightRng;
@@ -59,9 +59,11 @@ pub fn max_time_step(plate: &Plate, environment: &Environment, wind_speed: f64) 
 pub const MAX_STEPS: u64 = 100_000_000;
 
 mod builder;
+mod events;
 mod stage;
 
 pub use builder::SimulationBuilder;
+use events::{earliest, FacadeLog, Ground, Planes, Recorder, Terminal};
 use stage::stage_wind;
 pub(crate) use stage::{FieldMean, LoadedMean, MeanWindOf, UniformMean};
 
@@ -119,20 +121,15 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     pressure: Option<Arc<SurfacePressureLoad>>,
     rng: FlightRng,
     h: f64,
-    ground: f64,
+    ground: Ground,
     t_max: f64,
-    planes: Vec<f64>,
-    crossings: Vec<Option<PlaneCrossing>>,
+    planes: Planes,
     buildings: Vec<Building>,
-    facades: Vec<Facade>,
-    passes: Vec<FacadePass>,
+    facades: FacadeLog,
     state: RigidState,
     step_index: u64,
     contact: Option<Contact>,
 }
-
-/// Facade passes per facade stored without reallocation (more are kept, but allocate).
-const PASS_CAPACITY: usize = 16;
 
 impl Simulation {
     /// A builder with the defaults: roof-sheathing plate, still air, no gusts, analytic
@@ -182,11 +179,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     }
     /// The recording planes x = X_k, m.
     pub fn planes(&self) -> &[f64] {
-        &self.planes
+        &self.planes.x
     }
     /// First crossing of each recording plane so far (`None`: not crossed yet).
     pub fn crossings(&self) -> &[Option<PlaneCrossing>] {
-        &self.crossings
+        &self.planes.first
     }
     /// The building targets.
     pub fn buildings(&self) -> &[Building] {
@@ -194,11 +191,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     }
     /// The facades.
     pub fn facades(&self) -> &[Facade] {
-        &self.facades
+        &self.facades.facades
     }
     /// Facade passes so far, in time order.
     pub fn facade_passes(&self) -> &[FacadePass] {
-        &self.passes
+        &self.facades.passes
     }
     /// The contact, once the flight has ended.
     pub fn contact(&self) -> Option<&Contact> {
@@ -237,10 +234,10 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 reason: "quaternion must have a non-zero norm",
             });
         }
-        if initial.position.y <= self.ground {
+        if initial.position.y <= self.ground.height {
             return Err(Error::StartBelowGround {
                 y: initial.position.y,
-                ground: self.ground,
+                ground: self.ground.height,
             });
         }
         check_outside(&self.buildings, initial.position)?;
@@ -262,8 +259,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         };
         self.step_index = 0;
         self.contact = None;
-        self.crossings.iter_mut().for_each(|c| *c = None);
-        self.passes.clear();
+        self.planes.reset();
+        self.facades.reset();
         self.gust.reset(&mut self.rng);
         Ok(())
     }
@@ -279,11 +276,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// t_max, [`Error::NonFinite`] when the state turns NaN or
     /// infinite.
     pub fn step(&mut self) -> Result<StepEvent> {
-        let before = self.crossings.iter().filter(|c| c.is_some()).count();
+        let before = self.crossings().iter().filter(|c| c.is_some()).count();
         if self.advance()? {
             return Ok(StepEvent::Impact(Box::new(self.impact_report())));
         }
-        let after = self.crossings.iter().filter(|c| c.is_some()).count();
+        let after = self.crossings().iter().filter(|c| c.is_some()).count();
         Ok(if after > before {
             StepEvent::CrossedPlanes(after - before)
         } else {
@@ -353,8 +350,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         Impact::new(
             self.model.plate(),
             contact,
-            self.crossings.iter().flatten().copied().collect(),
-            self.passes.clone(),
+            self.crossings().iter().flatten().copied().collect(),
+            self.facades.passes.clone(),
         )
     }
 
@@ -495,70 +492,21 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             return Err(Error::NonFinite { time: t });
         }
         let seg = HermiteSegment::between(&self.state, &next, self.h);
-        let ground = self.ground;
-        let mut hit: Option<(f64, Option<usize>)> = if next.position.y <= ground && self.state.position.y > ground {
-            { seg.axis(1).first_crossing(ground, 1.0) }.map(|t| (t, None))
-        } else {
-            None
-        };
-        for (i, b) in self.buildings.iter().enumerate() {
-            if let Some(t) = b.first_contact(&seg) {
-                if hit.is_none_or(|(th, _)| t < th) {
-                    hit = Some((t, Some(i)));
-                }
-            }
-        }
+        // the terminal events: the earliest contact ends the flight (ground first, so that a
+        // building contact at the same τ does not replace it)
+        let mut hit: Option<(f64, Option<usize>)> = None;
+        earliest(std::slice::from_ref(&self.ground), &seg, |_| None, &mut hit);
+        earliest(&self.buildings, &seg, Some, &mut hit);
+        // the recorders, up to the contact
         let limit = hit.map_or(f64::INFINITY, |(t, _)| t);
-        for (k, &x_k) in self.planes.iter().enumerate() {
-            if self.crossings[k].is_some() || !(self.state.position.x < x_k && x_k <= next.position.x) {
-                continue;
-            }
-            // x_k − x(τ) = −(x(τ) − x_k) exactly
-            let Some(tau) = seg.axis(0).first_crossing(x_k, -1.0) else {
-                continue;
-            };
-            if tau > limit {
-                continue;
-            }
-            self.crossings[k] = Some(PlaneCrossing {
-                plane: k,
-                plane_x: x_k,
-                time: t + tau * self.h,
-                position: seg.position(tau),
-                velocity: seg.velocity(tau),
-            });
-        }
-        for (k, f) in self.facades.iter().enumerate() {
-            let (d0, d1) = (f.distance(seg.p0), f.distance(seg.p1));
-            let side = if d0 > 0.0 && d1 <= 0.0 {
-                1.0
-            } else if d0 < 0.0 && d1 >= 0.0 {
-                -1.0
-            } else {
-                continue;
-            };
-            let Some(tau) = first_root(|tau| side * f.distance(seg.position(tau))) else {
-                continue;
-            };
-            // a facade on a wall records the pass at the contact itself
-            if tau > limit + 1e-12 {
-                continue;
-            }
-            let p = seg.position(tau);
-            if f.covers(p) {
-                self.passes.push(f.pass(k, t + tau * self.h, p, seg.velocity(tau)));
-            }
-        }
+        self.planes.record(&seg, t, limit);
+        self.facades.record(&seg, t, limit);
         if let Some((tau, building)) = hit {
             let position = seg.position(tau);
             let velocity = seg.velocity(tau);
             let (surface, normal, surface_point) = match building {
-                None => (Surface::Ground, DVec3::Y, (position.x, position.z)),
-                Some(index) => {
-                    let b = &self.buildings[index];
-                    let (face, n) = b.face_at(position);
-                    (Surface::Building { index, face }, n, b.face_coordinates(face, position))
-                }
+                None => self.ground.surface_at(0, position),
+                Some(index) => self.buildings[index].surface_at(index, position),
             };
             self.contact = Some(Contact {
                 surface,
