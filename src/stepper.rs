@@ -252,8 +252,8 @@ mod tests {
             states.extend([(along_normal, t), (still, t), (no_spin, t), (nan, t)]);
             lanes_match::<crate::lanes::F2, 2, C>(model, &states, h, wind);
             #[cfg(target_arch = "x86_64")]
-            if crate::montecarlo::Lanes::four_available() {
-                // SAFETY: AVX2 was detected just now.
+            if crate::lanes::Avx2::detect().is_some() {
+                // SAFETY: an `Avx2` proof was just made: the CPU has AVX2.
                 unsafe { four_lanes_match(model, &states, h, wind) };
             }
         }

@@ -1,7 +1,7 @@
 //! AVX and AVX2. Soundness: these functions are only inlined into, and only run from,
-//! the Monte Carlo engine's `#[target_feature(enable = "avx2")]` driver, which is only
-//! called after `is_x86_feature_detected!("avx2")` (see `MonteCarlo::drive`), and from
-//! tests that check the same first.
+//! functions compiled with `#[target_feature(enable = "avx2")]` that take an
+//! [`Avx2`](super::Avx2) proof of run-time detection (the Monte Carlo engine's four-lane
+//! driver, the lane tests); the proof is made only by `Avx2::detect`.
 use std::arch::x86_64::*;
 pub(super) type V = __m256d;
 
@@ -9,7 +9,7 @@ macro_rules! avx {
     ($($name:ident($($a:ident),*) => $f:expr;)*) => {$(
         #[inline(always)]
         pub(super) fn $name($($a: V),*) -> V {
-            // SAFETY: AVX2 is present (see the module docs).
+            // SAFETY: AVX2 is present (an `Avx2` proof led here; see the module docs).
             unsafe { $f($($a),*) }
         }
     )*};
@@ -30,12 +30,12 @@ avx! {
 }
 #[inline(always)]
 pub(super) fn splat(v: f64) -> V {
-    // SAFETY: AVX2 is present (see the module docs).
+    // SAFETY: AVX2 is present (an `Avx2` proof led here; see the module docs).
     unsafe { _mm256_set1_pd(v) }
 }
 #[inline(always)]
 pub(super) fn from_array(v: [f64; 4]) -> V {
-    // SAFETY: AVX2 is present (see the module docs).
+    // SAFETY: AVX2 is present (an `Avx2` proof led here; see the module docs).
     unsafe { _mm256_set_pd(v[3], v[2], v[1], v[0]) }
 }
 #[inline(always)]
@@ -51,7 +51,7 @@ pub(super) fn all(m: V) -> bool {
 }
 #[inline(always)]
 pub(super) fn movemask(m: V) -> i32 {
-    // SAFETY: AVX2 is present (see the module docs).
+    // SAFETY: AVX2 is present (an `Avx2` proof led here; see the module docs).
     unsafe { _mm256_movemask_pd(m) }
 }
 /// [`super::exp_scale_lane`] for four lanes: two gathers from the table, the exponents
@@ -59,7 +59,7 @@ pub(super) fn movemask(m: V) -> i32 {
 #[inline(always)]
 pub(super) fn exp_scale(t: V) -> (V, V) {
     let mask = (1 << super::EXP_TABLE_BITS) - 1;
-    // SAFETY: AVX2 is present (see the module docs). The gathers read elements 2j and
+    // SAFETY: AVX2 is present (an `Avx2` proof led here; see the module docs). The gathers read elements 2j and
     // 2j + 1 of the 256 f64 of EXP_TABLE, j ≤ 127 (masked), so every read is inside it.
     unsafe {
         let bits = _mm256_castpd_si256(t);

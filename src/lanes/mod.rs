@@ -316,13 +316,30 @@ impl F2 {
     }
 }
 
+/// Proof that this CPU has AVX2: a zero-sized value that only [`Avx2::detect`] makes, after
+/// `is_x86_feature_detected!("avx2")` said yes. Every path to four-lane ([`F4`]) code goes
+/// through a function that takes one (the Monte Carlo engine's four-lane driver, the lane
+/// tests), so "AVX2 instructions run only on a CPU that has them" is held by the type system
+/// at the entry instead of by a crate-wide protocol.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Avx2(());
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2 {
+    /// The proof, when this CPU has AVX2.
+    pub(crate) fn detect() -> Option<Avx2> {
+        std::is_x86_feature_detected!("avx2").then_some(Avx2(()))
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
 vector_lane!(
     F4,
     M4,
     imp4,
     4,
-    "Four f64 lanes in one AVX register. Only ever created inside functions compiled with AVX2 that run after `is_x86_feature_detected!(\"avx2\")` (the Monte Carlo engine's four-lane driver): its operations execute AVX instructions."
+    "Four f64 lanes in one AVX register. Only ever created inside functions compiled with AVX2 that are reached through an [`Avx2`] proof (the Monte Carlo engine's four-lane driver): its operations execute AVX instructions."
 );
 
 // The back ends, one file each (as glam lays out its SIMD back ends).

@@ -39,8 +39,8 @@ fn same(a: f64, b: f64) -> bool {
 fn each_lane_is_the_scalar_operation() {
     lane_ops_are_scalar_ops::<F2, 2>();
     #[cfg(target_arch = "x86_64")]
-    if crate::montecarlo::Lanes::four_available() {
-        // SAFETY: AVX2 was detected just now.
+    if crate::lanes::Avx2::detect().is_some() {
+        // SAFETY: an `Avx2` proof was just made: the CPU has AVX2.
         unsafe { four_lane_ops() };
     }
 }

@@ -30,7 +30,7 @@ impl Lanes {
     pub fn four_available() -> bool {
         #[cfg(target_arch = "x86_64")]
         {
-            std::is_x86_feature_detected!("avx2")
+            crate::lanes::Avx2::detect().is_some()
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
@@ -38,13 +38,17 @@ impl Lanes {
         }
     }
 
-    /// The lane count for this CPU: 1, 2 or 4.
-    fn resolve(self) -> Result<usize> {
+    /// The lane width for this CPU.
+    fn resolve(self) -> Result<LaneWidth> {
+        #[cfg(target_arch = "x86_64")]
+        let four = crate::lanes::Avx2::detect().map(LaneWidth::Four);
+        #[cfg(not(target_arch = "x86_64"))]
+        let four: Option<LaneWidth> = None;
         match self {
-            Lanes::One => Ok(1),
-            Lanes::Two => Ok(2),
-            Lanes::Auto => Ok(if Self::four_available() { 4 } else { 2 }),
-            Lanes::Four if Self::four_available() => Ok(4),
+            Lanes::One => Ok(LaneWidth::One),
+            Lanes::Two => Ok(LaneWidth::Two),
+            Lanes::Auto => Ok(four.unwrap_or(LaneWidth::Two)),
+            Lanes::Four if four.is_some() => Ok(four.expect("checked")),
             Lanes::Four => Err(Error::InvalidParameter {
                 name: "lanes",
                 value: 4.0,
@@ -52,6 +56,15 @@ impl Lanes {
             }),
         }
     }
+}
+
+/// [`Lanes`] resolved for this CPU: four lanes carry the proof that it has AVX2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LaneWidth {
+    One,
+    Two,
+    #[cfg(target_arch = "x86_64")]
+    Four(crate::lanes::Avx2),
 }
 
 /// Builder for [`MonteCarlo`].
@@ -80,7 +93,7 @@ impl MonteCarlo {
                 chunk_size: DEFAULT_CHUNK_SIZE,
                 threads: None,
                 lanes: Lanes::Auto,
-                lane_count: 2,
+                width: LaneWidth::Two,
                 progress: None,
             },
         }
@@ -152,7 +165,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
     /// AVX2; any error of building the scenario's [`Simulation`](crate::simulation::Simulation).
     pub fn build(self) -> Result<MonteCarlo<C, W>> {
         let mut m = self.inner;
-        m.lane_count = m.lanes.resolve()?;
+        m.width = m.lanes.resolve()?;
         if m.flights == 0 {
             return Err(Error::InvalidParameter {
                 name: "flights",

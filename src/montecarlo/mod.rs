@@ -23,6 +23,7 @@ mod fold;
 mod outcome;
 mod summary;
 
+use builder::LaneWidth;
 pub use builder::{Lanes, MonteCarloBuilder};
 use fold::Fold;
 
@@ -35,7 +36,7 @@ use crate::error::{Error, Result};
 use crate::gust::GustSpec;
 use crate::impact::Contact;
 #[cfg(target_arch = "x86_64")]
-use crate::lanes::F4;
+use crate::lanes::{Avx2, F4};
 use crate::lanes::{Pack, F2};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
@@ -91,8 +92,8 @@ pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
     chunk_size: u64,
     threads: Option<usize>,
     lanes: Lanes,
-    /// `lanes` resolved for this CPU at build time: 1, 2 or 4.
-    lane_count: usize,
+    /// `lanes` resolved for this CPU at build time (four with the AVX2 proof).
+    width: LaneWidth,
     progress: Option<ProgressFn>,
 }
 
@@ -122,7 +123,7 @@ impl<C, W> MonteCarlo<C, W> {
             chunk_size: self.chunk_size,
             threads: self.threads,
             lanes: self.lanes,
-            lane_count: self.lane_count,
+            width: self.width,
             progress: self.progress,
         }
     }
@@ -340,34 +341,45 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.check_range(&range)?;
         let proto = self.simulation()?;
         let fold = Mutex::new(Fold::new(self, range.clone(), summary, consume));
-        self.in_pool(|| match self.lane_count {
-            1 => self.stream(&proto, range, &fold, &|sims: &mut [_; 1], r, o: &mut Vec<T>| {
+        self.in_pool(|| match self.width {
+            LaneWidth::One => self.stream(&proto, range, &fold, &|sims: &mut [_; 1], r, o: &mut Vec<T>| {
                 self.fly_range::<f64, 1, T, M>(sims, r, o, &make)
             }),
             #[cfg(target_arch = "x86_64")]
-            4 => self.stream(&proto, range, &fold, &|sims: &mut [_; 4], r, o: &mut Vec<T>| {
-                // SAFETY: `lane_count` is 4 only when `is_x86_feature_detected!("avx2")`
-                // said so at build time (`Lanes::resolve`).
-                unsafe { self.fly_range_avx2::<T, M>(sims, r, o, &make) }
+            LaneWidth::Four(avx2) => self.stream(&proto, range, &fold, &|sims: &mut [_; 4], r, o: &mut Vec<T>| {
+                self.fly_range_avx2::<T, M>(avx2, sims, r, o, &make)
             }),
-            _ => self.stream(&proto, range, &fold, &|sims: &mut [_; 2], r, o: &mut Vec<T>| {
+            LaneWidth::Two => self.stream(&proto, range, &fold, &|sims: &mut [_; 2], r, o: &mut Vec<T>| {
                 self.fly_range::<F2, 2, T, M>(sims, r, o, &make)
             }),
         })?;
         fold.into_inner().unwrap_or_else(|e| e.into_inner()).finish()
     }
 
-    /// [`fly_range`](Self::fly_range) with four AVX2 lanes, compiled with AVX2.
+    /// [`fly_range`](Self::fly_range) with four AVX2 lanes; the proof `_avx2` makes it safe.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[inline]
     fn fly_range_avx2<T, M: MeanWindOf>(
         &self,
+        _avx2: Avx2,
         sims: &mut [Simulation<GustSpec, &C>; 4],
         range: Range<u64>,
         out: &mut Vec<T>,
         make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
     ) -> Result<()> {
-        self.fly_range::<F4, 4, T, M>(sims, range, out, make)
+        /// The same, compiled with AVX2.
+        #[target_feature(enable = "avx2")]
+        fn compiled<C: CoefficientModel, W: WindSpeedSampler, T, M: MeanWindOf>(
+            mc: &MonteCarlo<C, W>,
+            sims: &mut [Simulation<GustSpec, &C>; 4],
+            range: Range<u64>,
+            out: &mut Vec<T>,
+            make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+        ) -> Result<()> {
+            mc.fly_range::<F4, 4, T, M>(sims, range, out, make)
+        }
+        // SAFETY: an `Avx2` proof exists only on a CPU with AVX2 (`Avx2::detect`).
+        unsafe { compiled::<C, W, T, M>(self, sims, range, out, make) }
     }
 
     /// Threads that fly: the pool's (inside [`in_pool`](Self::in_pool)), or 1.
