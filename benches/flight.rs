@@ -15,7 +15,9 @@ use std::time::Duration;
 use windborne::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
 use windborne::montecarlo::{Lanes, MonteCarlo};
 use windborne::prelude::*;
-use windborne::scenario::{kordi_paper_scenario, kordi_placed_grid, kordi_scenario_with, start_state, KordiField};
+use windborne::scenario::{
+    kordi_paper_scenario_deg, kordi_placed_grid, kordi_scenario_with_deg, start_state, KordiField,
+};
 use windborne::wind::{GriddedField, WindFieldSpec};
 
 fn single_flight(c: &mut Criterion) {
@@ -94,7 +96,7 @@ fn monte_carlo(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(8));
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
     for threads in [1, all] {
-        let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+        let mc = MonteCarlo::builder(kordi_paper_scenario_deg(0.0).unwrap())
             .flights(flights)
             .seed(1)
             .threads(threads)
@@ -110,7 +112,7 @@ fn monte_carlo(c: &mut Criterion) {
         widths.push((4, Lanes::Four));
     }
     for (n, lanes) in widths {
-        let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+        let mc = MonteCarlo::builder(kordi_paper_scenario_deg(0.0).unwrap())
             .flights(flights)
             .seed(1)
             .threads(1)
@@ -130,7 +132,7 @@ fn wind_fields(c: &mut Criterion) {
     g.throughput(Throughput::Elements(flights));
     g.sample_size(10);
     g.measurement_time(Duration::from_secs(8));
-    let wake = kordi_scenario_with(0.0, KordiField::PrimeWake, true).unwrap();
+    let wake = kordi_scenario_with_deg(0.0, KordiField::PrimeWake, true).unwrap();
     let WindFieldSpec::Wake(w) = &wake.wind_field else {
         unreachable!()
     };
@@ -142,13 +144,13 @@ fn wind_fields(c: &mut Criterion) {
     for (name, sc) in [
         (
             "uniform_building",
-            kordi_scenario_with(0.0, KordiField::Uniform, true).unwrap(),
+            kordi_scenario_with_deg(0.0, KordiField::Uniform, true).unwrap(),
         ),
         ("profile_wake_building", wake),
         ("gridded_wake_building", gridded),
         (
             "cfd_grid_building",
-            kordi_scenario_with(0.0, KordiField::Cfd, true).unwrap(),
+            kordi_scenario_with_deg(0.0, KordiField::Cfd, true).unwrap(),
         ),
     ] {
         let mc = MonteCarlo::builder(sc)

@@ -9,7 +9,7 @@ mod support;
 use std::path::PathBuf;
 use support::{Args, Chart};
 use windborne::aero::AnalyticPlate;
-use windborne::scenario::{kordi_scenario, wind_tunnel_targets};
+use windborne::scenario::{kordi_scenario_deg, wind_tunnel_targets_deg};
 use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
 
 fn main() -> std::process::ExitCode {
@@ -28,7 +28,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&out)?;
     let grid: Vec<f64> = (0..=10).map(|k| 0.1 * k as f64).collect();
     for dir in dirs {
-        let targets = TargetStats::from(wind_tunnel_targets(dir).ok_or("no wind-tunnel data for this direction")?);
+        let targets = TargetStats::from(wind_tunnel_targets_deg(dir).ok_or("no wind-tunnel data for this direction")?);
         let mut parameters = vec![
             (Parameter::VerticalGust, grid.clone()),
             (Parameter::LateralGust, grid.clone()),
@@ -37,7 +37,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             parameters.push((Parameter::FlightWindRatio, vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]));
         }
         let cal = Calibration {
-            scenario: kordi_scenario(dir)?,
+            scenario: kordi_scenario_deg(dir)?,
             coefficients: AnalyticPlate::default(),
             flights,
             seed,

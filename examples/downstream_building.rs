@@ -15,7 +15,7 @@ use support::{range_of, Args, Chart};
 use windborne::geometry::rotate_y;
 use windborne::montecarlo::MonteCarlo;
 use windborne::risk::TargetHits;
-use windborne::scenario::kordi_scenario;
+use windborne::scenario::kordi_scenario_deg;
 use windborne::targets::{Building, Face};
 
 const HELP: &str = "downstream_building: hit probability and impact severity on a house downstream
@@ -59,7 +59,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             })
             .fold(f64::INFINITY, f64::min);
         let target = source.with_centre(DVec3::new(gap - min_x, 0.0, 0.0))?;
-        let mut scenario = kordi_scenario(dir)?;
+        let mut scenario = kordi_scenario_deg(dir)?;
         scenario.buildings = vec![source, target.clone()];
         let run = MonteCarlo::builder(scenario.clone())
             .flights(flights)

@@ -8,7 +8,7 @@ mod support;
 use std::path::PathBuf;
 use support::{range_of, Args, Chart};
 use windborne::aero::AnalyticPlate;
-use windborne::scenario::{kordi_scenario, wind_tunnel_targets};
+use windborne::scenario::{kordi_scenario_deg, wind_tunnel_targets_deg};
 use windborne::studies::gust_sampling_study;
 
 fn main() -> std::process::ExitCode {
@@ -22,8 +22,8 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let seed: u64 = args.get("seed", 2010);
     let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/gust_sampling_study"));
     std::fs::create_dir_all(&out)?;
-    let results = gust_sampling_study(&kordi_scenario(dir)?, &AnalyticPlate::default(), flights, seed)?;
-    let t = wind_tunnel_targets(dir);
+    let results = gust_sampling_study(&kordi_scenario_deg(dir)?, &AnalyticPlate::default(), flights, seed)?;
+    let t = wind_tunnel_targets_deg(dir);
     println!("θ_w = {dir}°, {flights} flights, h = 0.05 s");
     println!("  scheme     X_avg   Z_avg   X_σ    Z_σ");
     if let Some(t) = t {

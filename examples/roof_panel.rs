@@ -14,7 +14,8 @@ use support::{bin_counts, range_of, Args, Chart};
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::MonteCarlo;
 use windborne::scenario::{
-    kordi_placed_grid, kordi_scenario, kordi_scenario_with, wind_tunnel_targets, KordiField, Scenario, PAPER_SIMULATED,
+    kordi_placed_grid, kordi_scenario_deg, kordi_scenario_with_deg, wind_tunnel_targets_deg, KordiField, Scenario,
+    PAPER_SIMULATED,
 };
 use windborne::stats::{fit_lognormal, kolmogorov_p_value, ks_lognormal, ks_statistic};
 use windborne::wind::{GriddedField, WindFieldSpec};
@@ -32,7 +33,7 @@ usage: cargo run --release --example roof_panel -- [options]
   --field F       mean wind field: uniform (the paper's), profile (open-country log law),
                   prime-wake (profile + PRIME wake of the source building), or grid:FILE
                   (a gridded field file, placed at the building centre, profile outside);
-                  default: the preset's (kordi_scenario)
+                  default: the preset's (kordi_scenario_deg)
   --building B    source building as a solid target: yes or no (default yes)
   --gust G        preset (the paper's uniform gusts, Table 3 midpoints; default), local
                   (Ornstein-Uhlenbeck gusts from the field's own k and epsilon: needs a
@@ -41,20 +42,20 @@ usage: cargo run --release --example roof_panel -- [options]
 /// The scenario for one direction from the command line's field and building choices.
 fn scenario(dir: f64, field: Option<&str>, building: bool) -> Result<Scenario, Box<dyn std::error::Error>> {
     let Some(name) = field else {
-        let mut sc = kordi_scenario(dir)?;
+        let mut sc = kordi_scenario_deg(dir)?;
         if !building {
             sc.buildings.clear();
         }
         return Ok(sc);
     };
     if let Some(file) = name.strip_prefix("grid:") {
-        let mut sc = kordi_scenario_with(dir, KordiField::Uniform, building)?;
+        let mut sc = kordi_scenario_with_deg(dir, KordiField::Uniform, building)?;
         sc.wind_field = WindFieldSpec::Gridded(kordi_placed_grid(GriddedField::load(file)?)?);
         return Ok(sc);
     }
     let f = KordiField::from_name(name)
         .ok_or_else(|| format!("unknown --field `{name}` (uniform, profile, prime-wake, cfd, grid:FILE)"))?;
-    Ok(kordi_scenario_with(dir, f, building)?)
+    Ok(kordi_scenario_with_deg(dir, f, building)?)
 }
 
 fn main() -> std::process::ExitCode {
@@ -113,7 +114,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         let s = run.summary.totals();
 
         // Table 5: landing statistics
-        let tunnel = wind_tunnel_targets(dir);
+        let tunnel = wind_tunnel_targets_deg(dir);
         let paper = PAPER_SIMULATED.iter().find(|p| p.direction_deg == dir);
         let f = |v: Option<f64>| v.map_or("   –".to_string(), |v| format!("{v:>4.0}"));
         let err = tunnel.and_then(|t| t.x_mean).map_or("    –".into(), |x| {

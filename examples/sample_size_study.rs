@@ -8,7 +8,7 @@ mod support;
 use std::path::PathBuf;
 use support::{Args, Chart};
 use windborne::montecarlo::MonteCarlo;
-use windborne::scenario::kordi_scenario;
+use windborne::scenario::kordi_scenario_deg;
 use windborne::studies::sample_size_study;
 
 fn main() -> std::process::ExitCode {
@@ -24,7 +24,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let counts: Vec<usize> = std::iter::once(100).chain((1..=12).map(|k| 250 * k)).collect();
     println!("direction | required N (x STD, x COV, z STD, z COV) | paper (Table 4)");
     for (dir, paper) in [(0.0, 2000), (15.0, 750), (30.0, 1750), (45.0, 1500), (60.0, 2000)] {
-        let run = MonteCarlo::builder(kordi_scenario(dir)?)
+        let run = MonteCarlo::builder(kordi_scenario_deg(dir)?)
             .flights(3000)
             .seed(seed)
             .build()?

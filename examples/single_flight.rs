@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 use windborne::prelude::*;
-use windborne::scenario::{interpolated_row, start_state};
+use windborne::scenario::{interpolated_row_deg, start_state};
 
 fn main() -> std::process::ExitCode {
     match run() {
@@ -30,7 +30,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let direction: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.0);
     let v_h: f64 = match args.get(1) {
         Some(s) => s.parse()?,
-        None => interpolated_row(direction)?.speed_mean,
+        None => interpolated_row_deg(direction)?.speed_mean,
     };
     let h: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.05);
     let out = args.get(3).cloned().unwrap_or_else(|| "single_flight.csv".into());

@@ -15,17 +15,17 @@ mod support;
 use support::cfd_axes::cfd_like_axes;
 use support::Args;
 use windborne::montecarlo::{Lanes, MonteCarlo};
-use windborne::scenario::{kordi_paper_scenario, kordi_placed_grid, kordi_scenario_with, KordiField, Scenario};
+use windborne::scenario::{kordi_paper_scenario_deg, kordi_placed_grid, kordi_scenario_with_deg, KordiField, Scenario};
 use windborne::wind::{GriddedField, WindFieldSpec};
 
 fn scenario(name: &str) -> Result<Scenario, Box<dyn std::error::Error>> {
     Ok(match name {
-        "paper" => kordi_paper_scenario(0.0)?,
-        "uniform-building" => kordi_scenario_with(0.0, KordiField::Uniform, true)?,
-        "profile" => kordi_scenario_with(0.0, KordiField::Profile, true)?,
-        "prime-wake" => kordi_scenario_with(0.0, KordiField::PrimeWake, true)?,
+        "paper" => kordi_paper_scenario_deg(0.0)?,
+        "uniform-building" => kordi_scenario_with_deg(0.0, KordiField::Uniform, true)?,
+        "profile" => kordi_scenario_with_deg(0.0, KordiField::Profile, true)?,
+        "prime-wake" => kordi_scenario_with_deg(0.0, KordiField::PrimeWake, true)?,
         "grid-wake" => {
-            let mut sc = kordi_scenario_with(0.0, KordiField::PrimeWake, true)?;
+            let mut sc = kordi_scenario_with_deg(0.0, KordiField::PrimeWake, true)?;
             let WindFieldSpec::Wake(w) = &sc.wind_field else {
                 unreachable!()
             };
@@ -37,7 +37,7 @@ fn scenario(name: &str) -> Result<Scenario, Box<dyn std::error::Error>> {
             let file = other
                 .strip_prefix("grid:")
                 .ok_or(format!("unknown --field `{other}`"))?;
-            let mut sc = kordi_scenario_with(0.0, KordiField::Uniform, true)?;
+            let mut sc = kordi_scenario_with_deg(0.0, KordiField::Uniform, true)?;
             sc.wind_field = kordi_placed_grid(GriddedField::load(file)?)?.into();
             sc
         }

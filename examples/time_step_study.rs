@@ -8,7 +8,7 @@ mod support;
 use std::path::PathBuf;
 use support::{Args, Chart};
 use windborne::aero::AnalyticPlate;
-use windborne::scenario::{interpolated_row, kordi_scenario};
+use windborne::scenario::{interpolated_row_deg, kordi_scenario_deg};
 use windborne::studies::time_step_study;
 
 fn main() -> std::process::ExitCode {
@@ -32,9 +32,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut average = vec![0.0; steps.len()];
     for (k, dir) in [0.0, 15.0, 30.0, 45.0, 60.0].into_iter().enumerate() {
         let rows = time_step_study(
-            &kordi_scenario(dir)?,
+            &kordi_scenario_deg(dir)?,
             &AnalyticPlate::default(),
-            interpolated_row(dir)?.speed_mean,
+            interpolated_row_deg(dir)?.speed_mean,
             &steps,
             reference,
         )?;

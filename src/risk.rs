@@ -89,11 +89,20 @@ pub enum Target {
 /// use windborne::glam::DVec3;
 /// use windborne::montecarlo::MonteCarlo;
 /// use windborne::risk::TargetHits;
-/// use windborne::scenario::kordi_paper_scenario;
-/// use windborne::targets::Building;
+/// use windborne::scenario::kordi_paper_scenario_deg;
+/// use windborne::targets::{Building, BuildingSpec};
 ///
-/// let mut sc = kordi_paper_scenario(0.0)?;
-/// sc.buildings = vec![Building::new(DVec3::new(32.0, 0.0, 0.0), 4.0, 2000.0, 0.0, 500.0, 500.0)?];
+/// let mut sc = kordi_paper_scenario_deg(0.0)?;
+/// // a wall 32 m downwind, 4 m thick, 2 km long and 500 m high: every panel hits it
+/// let wall = BuildingSpec {
+///     centre: DVec3::new(32.0, 0.0, 0.0),
+///     width: 4.0,
+///     length: 2000.0,
+///     heading: 0.0,
+///     eave_height: 500.0,
+///     ridge_height: 500.0,
+/// };
+/// sc.buildings = vec![Building::new(wall)?];
 /// let run = MonteCarlo::builder(sc.clone()).flights(200).seed(1).build()?.run()?;
 /// let wall = TargetHits::building(&sc, &run, 0)?;
 /// assert_eq!(wall.hit.hits, 200);

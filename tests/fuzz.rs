@@ -94,7 +94,7 @@ proptest! {
     #[cfg(feature = "serde")]
     #[test]
     fn scenario_json_never_panics(at in 0usize..3000, with in any::<u8>(), cut in 0usize..8, value in awkward()) {
-        let sc = windborne::scenario::kordi_scenario(30.0).unwrap();
+        let sc = windborne::scenario::kordi_scenario_deg(30.0).unwrap();
         let json = serde_json::to_string(&sc).unwrap();
         let candidates = [
             mutate(&json, at, with, cut),
@@ -151,7 +151,7 @@ proptest! {
     fn monte_carlo_builder_never_panics(flights in 0u64..40, chunk in 0u64..100, threads in 0usize..5, lanes in 0usize..4, h in awkward(), r in awkward()) {
         use windborne::montecarlo::{Lanes, MonteCarlo};
         let lanes = [Lanes::Auto, Lanes::One, Lanes::Two, Lanes::Four][lanes];
-        let mut scenario = windborne::scenario::kordi_paper_scenario(15.0).unwrap();
+        let mut scenario = windborne::scenario::kordi_paper_scenario_deg(15.0).unwrap();
         scenario.time_step = h;
         scenario.flight_wind_ratio = r;
         let built = MonteCarlo::builder(scenario)

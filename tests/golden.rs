@@ -7,7 +7,7 @@
 //! specific.
 
 use windborne::montecarlo::{FlightOutcome, MonteCarlo};
-use windborne::scenario::kordi_paper_scenario;
+use windborne::scenario::kordi_paper_scenario_deg;
 
 fn fnv1a(words: impl Iterator<Item = u64>) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -23,7 +23,7 @@ fn fnv1a(words: impl Iterator<Item = u64>) -> u64 {
 /// FNV-1a of the bits of `fields` of the first 64 outcomes of the paper's scenario at
 /// `direction`, seed 2010.
 fn digest<const N: usize>(direction: f64, fields: impl Fn(&FlightOutcome) -> [f64; N]) -> u64 {
-    let run = MonteCarlo::builder(kordi_paper_scenario(direction).unwrap())
+    let run = MonteCarlo::builder(kordi_paper_scenario_deg(direction).unwrap())
         .flights(64)
         .seed(2010)
         .build()

@@ -4,12 +4,12 @@ use windborne::aero::{AeroCoefficients, AnalyticPlate, CoefficientModel};
 use windborne::gust::{GustSpec, StagePattern, UniformGust};
 use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
-use windborne::scenario::{kordi_paper_scenario, Scenario};
+use windborne::scenario::{kordi_paper_scenario_deg, Scenario};
 use windborne::stats::describe;
 use windborne::wind_speed::WindSpeedSpec;
 
 fn engine(direction: f64, flights: u64, seed: u64, threads: usize) -> MonteCarlo {
-    MonteCarlo::builder(kordi_paper_scenario(direction).unwrap())
+    MonteCarlo::builder(kordi_paper_scenario_deg(direction).unwrap())
         .flights(flights)
         .seed(seed)
         .threads(threads)
@@ -67,7 +67,7 @@ fn many_tasks_out_of_order_fold_like_one_thread() {
     // Two-step flights (0.1 s time limit), so that thousands are cheap: many more tasks
     // than the threads' look-ahead window, chunks that straddle tasks (77 is coprime to the
     // task size), and a range that does not start at 0.
-    let mut sc = kordi_paper_scenario(45.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(45.0).unwrap();
     sc.time_limit = 0.1;
     let engine = |threads: usize| {
         MonteCarlo::builder(sc.clone())
@@ -110,7 +110,7 @@ fn a_panic_in_one_flight_reaches_the_caller_on_every_thread_count() {
     // one thread stops in the middle of a task while the others fly on (and would wait
     // for that task's fold); the run must end with the panic, not hang
     for threads in [1, 2, 3] {
-        let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+        let mc = MonteCarlo::builder(kordi_paper_scenario_deg(0.0).unwrap())
             .flights(20_000)
             .threads(threads)
             .coefficients(PanicsOnce(
@@ -174,7 +174,7 @@ fn streaming_summary_equals_two_pass_on_the_outcomes() {
 
 #[test]
 fn zero_gusts_and_fixed_wind_reproduce_the_deterministic_flight() {
-    let mut sc = kordi_paper_scenario(30.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(30.0).unwrap();
     sc.wind_speed = WindSpeedSpec::Fixed(41.0);
     sc.gust = GustSpec::Uniform(UniformGust::new(0.0, 0.0, StagePattern::default()).unwrap());
     let run = MonteCarlo::builder(sc.clone())
@@ -204,7 +204,7 @@ fn zero_gusts_and_fixed_wind_reproduce_the_deterministic_flight() {
 #[test]
 fn failures_are_counted_with_reasons() {
     // V_H ~ N(5, 10): about 31 % non-positive → counted, never dropped.
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
     sc.time_limit = 0.3; // most positive-speed flights will not land by 0.3 s
     let mc = MonteCarlo::builder(sc)
         .flights(400)
@@ -230,7 +230,7 @@ fn progress_reaches_the_total() {
     let seen = Arc::new(Mutex::new(Vec::new()));
     let s2 = seen.clone();
     // flights of two steps each (a 0.1 s time limit), so that many batches are cheap
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
     sc.time_limit = 0.1;
     let mc = MonteCarlo::builder(sc)
         .flights(100_000)
@@ -247,7 +247,7 @@ fn progress_reaches_the_total() {
 
 #[test]
 fn bad_scenario_input_is_a_typed_error() {
-    let sc = kordi_paper_scenario(0.0).unwrap();
+    let sc = kordi_paper_scenario_deg(0.0).unwrap();
     let name = |r: windborne::Result<MonteCarlo>| match r {
         Err(Error::InvalidParameter { name, .. }) => name,
         other => panic!("expected InvalidParameter, got {other:?}"),
@@ -328,7 +328,7 @@ fn mc_range_error() -> bool {
 #[cfg(feature = "serde")]
 #[test]
 fn scenarios_outcomes_and_summaries_round_trip_through_json() {
-    let mut sc = kordi_paper_scenario(30.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(30.0).unwrap();
     sc.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
     let json = serde_json::to_string(&sc).unwrap();
     let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();
@@ -376,7 +376,7 @@ fn quantiles_of_the_outcome_list_agree_with_the_streaming_extremes() {
 #[test]
 fn a_scenario_builds_its_flight_and_rejects_bad_parts() {
     // the scenario's flight, restarted at a V_H, is the hand-built simulation of it
-    let sc = kordi_paper_scenario(30.0).unwrap();
+    let sc = kordi_paper_scenario_deg(30.0).unwrap();
     let mut sim = sc.simulation(windborne::aero::AnalyticPlate::default()).unwrap();
     assert_eq!(sim.planes(), &[20.0, 30.0]);
     assert_eq!(sim.time_step(), sc.time_step);

@@ -62,7 +62,13 @@ fn step_loop_does_not_allocate() {
             .record_planes(&[20.0, 30.0])
             // targets too: the source building and a window downstream
             .buildings(&[windborne::targets::Building::kordi(0.5)])
-            .facades(&[windborne::targets::Facade::new(glam::DVec3::new(15.0, 0.0, 3.0), 20.0, 20.0, 0.0).unwrap()])
+            .facades(&[windborne::targets::Facade::new(windborne::targets::FacadeSpec {
+                bottom_centre: glam::DVec3::new(15.0, 0.0, 3.0),
+                width: 20.0,
+                height: 20.0,
+                heading: 0.0,
+            })
+            .unwrap()])
             .time_step(0.01)
             .build()
             .unwrap();
@@ -89,9 +95,9 @@ fn step_loop_does_not_allocate() {
 #[test]
 fn paired_monte_carlo_allocations_do_not_grow_with_the_steps() {
     use windborne::montecarlo::MonteCarlo;
-    use windborne::scenario::kordi_paper_scenario;
+    use windborne::scenario::kordi_paper_scenario_deg;
     let run = |h: f64, flights: u64| {
-        let mut scenario = kordi_paper_scenario(0.0).unwrap();
+        let mut scenario = kordi_paper_scenario_deg(0.0).unwrap();
         scenario.time_step = h;
         let mc = MonteCarlo::builder(scenario)
             .flights(flights)

@@ -9,8 +9,8 @@ use windborne::gust::{GustSpec, OuGust};
 use windborne::montecarlo::{FailureKind, Lanes, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
 use windborne::rng::flight_rng;
-use windborne::scenario::{kordi_paper_scenario, Scenario};
-use windborne::targets::{Building, Facade};
+use windborne::scenario::{kordi_paper_scenario_deg, Scenario};
+use windborne::targets::{Building, BuildingSpec, Facade, FacadeSpec};
 use windborne::wind::MeanWind;
 use windborne::wind_speed::WindSpeedSampler;
 
@@ -110,7 +110,7 @@ fn paired_flights_are_the_flights_flown_alone() {
     // an odd count, so that the last flight of the range flies alone, and two thread counts
     // (the parallel engine pairs different neighbours than the one-thread one at task ends)
     for direction in [0.0, 30.0, 90.0] {
-        let sc = kordi_paper_scenario(direction).unwrap();
+        let sc = kordi_paper_scenario_deg(direction).unwrap();
         for lanes in widths() {
             for threads in [1, 2] {
                 let r = run(&sc, AnalyticPlate::default(), 157, 7, threads, lanes);
@@ -126,10 +126,24 @@ fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
     // A time limit that about half the flights hit (a lane ends while the other flies on),
     // a building and a window facade (events located per lane), Ornstein–Uhlenbeck gusts
     // (per-lane state), and a coefficient table (the default, scalar `coefficients_pair`).
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
     sc.time_limit = 1.6;
-    sc.buildings = vec![Building::new(DVec3::new(45.0, 0.0, 0.0), 10.0, 30.0, 0.0, 4.0, 6.0).unwrap()];
-    sc.facades = vec![Facade::new(DVec3::new(25.0, 0.0, 0.0), 40.0, 12.0, 0.0).unwrap()];
+    sc.buildings = vec![Building::new(BuildingSpec {
+        centre: DVec3::new(45.0, 0.0, 0.0),
+        width: 10.0,
+        length: 30.0,
+        heading: 0.0,
+        eave_height: 4.0,
+        ridge_height: 6.0,
+    })
+    .unwrap()];
+    sc.facades = vec![Facade::new(FacadeSpec {
+        bottom_centre: DVec3::new(25.0, 0.0, 0.0),
+        width: 40.0,
+        height: 12.0,
+        heading: 0.0,
+    })
+    .unwrap()];
     sc.gust = GustSpec::OrnsteinUhlenbeck(OuGust::new(DVec3::new(0.1, 0.15, 0.15), DVec3::splat(0.3)).unwrap());
     let axis = CoefficientTable::uniform_axis(2.0);
     let table = CoefficientTable::sample(&AnalyticPlate::default(), &sc.plate, &axis, &axis).unwrap();
@@ -149,7 +163,7 @@ fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
 
 #[test]
 fn four_lanes_without_avx2_is_a_typed_error() {
-    let b = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap()).lanes(Lanes::Four);
+    let b = MonteCarlo::builder(kordi_paper_scenario_deg(0.0).unwrap()).lanes(Lanes::Four);
     match (Lanes::four_available(), b.build()) {
         (true, r) => assert!(r.is_ok()),
         (false, Err(windborne::Error::InvalidParameter { name, value, .. })) => {
@@ -164,7 +178,7 @@ fn paired_flights_in_every_wind_field() {
     // every field a flight can fly in, with the source building solid (panels end on their
     // own roof in some lanes while the others fly on)
     use std::sync::Arc;
-    use windborne::scenario::{kordi_scenario_with, KordiField};
+    use windborne::scenario::{kordi_scenario_with_deg, KordiField};
     use windborne::wind::{GriddedField, WindField, WindFieldSpec};
     #[derive(Debug)]
     struct Gusty;
@@ -197,7 +211,7 @@ fn paired_flights_in_every_wind_field() {
     fields.push(grid.into());
     fields.push(custom.into());
     for field in fields {
-        let mut sc = kordi_scenario_with(30.0, KordiField::Uniform, true).unwrap();
+        let mut sc = kordi_scenario_with_deg(30.0, KordiField::Uniform, true).unwrap();
         sc.wind_field = field;
         for lanes in widths() {
             let r = run(&sc, AnalyticPlate::default(), 93, 11, 2, lanes);
@@ -206,7 +220,7 @@ fn paired_flights_in_every_wind_field() {
         }
     }
     // gusts from the local turbulence of a field with k and ε: per-lane state and positions
-    let mut sc = kordi_scenario_with(30.0, KordiField::Uniform, true).unwrap();
+    let mut sc = kordi_scenario_with_deg(30.0, KordiField::Uniform, true).unwrap();
     sc.wind_field = turbulent.into();
     sc.gust = GustSpec::LocalTurbulence(windborne::gust::LocalTurbulenceGust::isotropic());
     for lanes in widths() {

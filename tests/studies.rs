@@ -4,12 +4,12 @@ use windborne::aero::AnalyticPlate;
 use windborne::gust::{GustSpec, UniformGust};
 use windborne::montecarlo::MonteCarlo;
 use windborne::rng::flight_rng;
-use windborne::scenario::kordi_paper_scenario;
+use windborne::scenario::kordi_paper_scenario_deg;
 use windborne::studies::*;
 
 #[test]
 fn time_step_error_falls_as_the_step_falls() {
-    let sc = kordi_paper_scenario(0.0).unwrap();
+    let sc = kordi_paper_scenario_deg(0.0).unwrap();
     let rows = time_step_study(
         &sc,
         &AnalyticPlate::default(),
@@ -27,7 +27,7 @@ fn time_step_error_falls_as_the_step_falls() {
 
 #[test]
 fn gust_sampling_schemes_differ_and_are_reproducible() {
-    let sc = kordi_paper_scenario(0.0).unwrap();
+    let sc = kordi_paper_scenario_deg(0.0).unwrap();
     let a = gust_sampling_study(&sc, &AnalyticPlate::default(), 200, 3).unwrap();
     let b = gust_sampling_study(&sc, &AnalyticPlate::default(), 200, 3).unwrap();
     assert_eq!(a, b);
@@ -36,7 +36,7 @@ fn gust_sampling_schemes_differ_and_are_reproducible() {
 }
 
 fn with_gusts(dv: f64, dw: f64) -> windborne::scenario::Scenario {
-    let mut sc = kordi_paper_scenario(30.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(30.0).unwrap();
     let GustSpec::Uniform(g) = &sc.gust else { unreachable!() };
     sc.gust = GustSpec::Uniform(UniformGust::new(dv, dw, g.pattern).unwrap());
     sc
@@ -132,7 +132,7 @@ fn sample_size_study_needs_fewer_flights_for_a_less_variable_quantity() {
 
 #[test]
 fn lin_letchford_holmes_points_from_a_run() {
-    let sc = kordi_paper_scenario(0.0).unwrap();
+    let sc = kordi_paper_scenario_deg(0.0).unwrap();
     let run = MonteCarlo::builder(sc.clone())
         .flights(50)
         .build()

@@ -5,7 +5,7 @@ use glam::DVec3;
 use windborne::montecarlo::{Lanes, MonteCarlo};
 use windborne::prelude::*;
 use windborne::scenario::{
-    kordi_roof_pressure, kordi_scenario_with, start_state, KordiField, CFD_DIRECTIONS, KORDI_INTERNAL_CP,
+    kordi_roof_pressure_deg, kordi_scenario_with_deg, start_state, KordiField, CFD_DIRECTIONS_DEG, KORDI_INTERNAL_CP,
 };
 use windborne::targets::Building;
 use windborne::wind::{RoofPressureMap, SurfacePressureLoad};
@@ -110,8 +110,8 @@ fn an_uneven_roof_pressure_turns_the_panel() {
 
 #[test]
 fn loaded_monte_carlo_is_reproducible_across_lanes_and_threads() {
-    let mut sc = kordi_scenario_with(30.0, KordiField::Cfd, true).unwrap();
-    sc.surface_pressure = Some(kordi_roof_pressure(30.0, KORDI_INTERNAL_CP).unwrap());
+    let mut sc = kordi_scenario_with_deg(30.0, KordiField::Cfd, true).unwrap();
+    sc.surface_pressure = Some(kordi_roof_pressure_deg(30.0, KORDI_INTERNAL_CP).unwrap());
     let run = |lanes: Lanes, threads: usize| {
         MonteCarlo::builder(sc.clone())
             .flights(64)
@@ -143,8 +143,8 @@ fn loaded_monte_carlo_is_reproducible_across_lanes_and_threads() {
 
 #[test]
 fn the_committed_roof_maps_are_sane() {
-    for d in CFD_DIRECTIONS {
-        let load = kordi_roof_pressure(d, KORDI_INTERNAL_CP).unwrap();
+    for d in CFD_DIRECTIONS_DEG {
+        let load = kordi_roof_pressure_deg(d, KORDI_INTERNAL_CP).unwrap();
         let (u, w) = load.map.axes();
         assert_eq!((u.len(), w.len()), (19, 21));
         assert!((u[0] + 4.57).abs() < 1e-3 && (w[20] - 5.19).abs() < 1e-3);
@@ -154,14 +154,14 @@ fn the_committed_roof_maps_are_sane() {
         let mean = cp.iter().sum::<f64>() / cp.len() as f64;
         assert!((-1.0..-0.3).contains(&mean), "{d}: {mean}");
     }
-    assert!(kordi_roof_pressure(20.0, 0.18).is_err());
-    assert!(kordi_roof_pressure(0.0, f64::NAN).is_err());
+    assert!(kordi_roof_pressure_deg(20.0, 0.18).is_err());
+    assert!(kordi_roof_pressure_deg(0.0, f64::NAN).is_err());
 }
 
 #[cfg(feature = "serde")]
 #[test]
 fn a_scenario_with_the_load_round_trips_and_typos_are_refused() {
-    let mut sc = kordi_scenario_with(0.0, KordiField::Uniform, true).unwrap();
+    let mut sc = kordi_scenario_with_deg(0.0, KordiField::Uniform, true).unwrap();
     sc.surface_pressure =
         Some(SurfacePressureLoad::new(Building::kordi(0.0), uniform_map(-0.5), 0.18, &sc.plate).unwrap());
     let json = serde_json::to_string(&sc).unwrap();

@@ -5,8 +5,8 @@ use windborne::montecarlo::MonteCarlo;
 use windborne::prelude::*;
 use windborne::risk::{wilson_interval, TargetHits, Z95};
 use windborne::rng::{flight_rng, unit_f64};
-use windborne::scenario::kordi_paper_scenario;
-use windborne::targets::{Building, Facade, Face};
+use windborne::scenario::kordi_paper_scenario_deg;
+use windborne::targets::{Building, BuildingSpec, Facade, FacadeSpec, Face};
 
 /// Straight-line flight: no air, no gravity, constant velocity.
 fn coast(start: DVec3, velocity: DVec3, h: f64, buildings: &[Building], facades: &[Facade]) -> Result<Impact> {
@@ -58,7 +58,15 @@ fn constant_velocity_hits_the_wall_at_the_analytic_point_and_time() {
 fn oblique_hit_on_a_rotated_building() {
     // Building turned by 30°: its −U wall normal is R_y(a)(−1,0,0); fly along −normal.
     let a = 30f64.to_radians();
-    let b = Building::new(DVec3::new(5.0, 0.0, -2.0), 8.0, 12.0, a, 5.0, 6.0).unwrap();
+    let b = Building::new(BuildingSpec {
+        centre: DVec3::new(5.0, 0.0, -2.0),
+        width: 8.0,
+        length: 12.0,
+        heading: a,
+        eave_height: 5.0,
+        ridge_height: 6.0,
+    })
+    .unwrap();
     let n = windborne::geometry::rotate_y(DVec3::new(-1.0, 0.0, 0.0), a);
     let target = DVec3::new(5.0, 2.5, -2.0) + n * 4.0; // centre of the −U wall at 2.5 m
     let start = target + n * 15.0 + DVec3::new(0.0, 0.0, 0.0);
@@ -140,9 +148,29 @@ fn roof_hit_incidence_is_the_pitch_angle() {
 #[test]
 fn facades_record_passes_without_ending_the_flight() {
     // a 2 m × 2 m window at x = 10, centred at z = 0, from y = 2 to 4
-    let window = Facade::new(DVec3::new(10.0, 2.0, 0.0), 2.0, 2.0, 0.0).unwrap();
-    let wall = Building::new(DVec3::new(30.0, 0.0, 0.0), 4.0, 20.0, 0.0, 8.0, 8.0).unwrap();
-    let on_wall = Facade::new(DVec3::new(28.0, 0.0, 0.0), 6.0, 6.0, 0.0).unwrap();
+    let window = Facade::new(FacadeSpec {
+        bottom_centre: DVec3::new(10.0, 2.0, 0.0),
+        width: 2.0,
+        height: 2.0,
+        heading: 0.0,
+    })
+    .unwrap();
+    let wall = Building::new(BuildingSpec {
+        centre: DVec3::new(30.0, 0.0, 0.0),
+        width: 4.0,
+        length: 20.0,
+        heading: 0.0,
+        eave_height: 8.0,
+        ridge_height: 8.0,
+    })
+    .unwrap();
+    let on_wall = Facade::new(FacadeSpec {
+        bottom_centre: DVec3::new(28.0, 0.0, 0.0),
+        width: 6.0,
+        height: 6.0,
+        heading: 0.0,
+    })
+    .unwrap();
     let imp = coast(
         DVec3::new(0.0, 3.0, 0.5),
         DVec3::new(10.0, 0.0, 0.0),
@@ -173,8 +201,16 @@ fn facades_record_passes_without_ending_the_flight() {
 
 #[test]
 fn wide_wall_is_always_hit_far_wall_never() {
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
-    sc.buildings = vec![Building::new(DVec3::new(30.0, 0.0, 0.0), 4.0, 2000.0, 0.0, 500.0, 500.0).unwrap()];
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
+    sc.buildings = vec![Building::new(BuildingSpec {
+        centre: DVec3::new(30.0, 0.0, 0.0),
+        width: 4.0,
+        length: 2000.0,
+        heading: 0.0,
+        eave_height: 500.0,
+        ridge_height: 500.0,
+    })
+    .unwrap()];
     let run = MonteCarlo::builder(sc.clone())
         .flights(300)
         .seed(4)
@@ -197,7 +233,15 @@ fn wide_wall_is_always_hit_far_wall_never() {
     // momentum exceedance at 0 is 1, beyond every hit is 0
     let ex = hits.momentum_exceedance(&[0.0, 1e9]);
     assert_eq!((ex[0].given_hit, ex[1].given_hit), (1.0, 0.0));
-    sc.buildings = vec![Building::new(DVec3::new(5000.0, 0.0, 0.0), 4.0, 20.0, 0.0, 5.0, 5.0).unwrap()];
+    sc.buildings = vec![Building::new(BuildingSpec {
+        centre: DVec3::new(5000.0, 0.0, 0.0),
+        width: 4.0,
+        length: 20.0,
+        heading: 0.0,
+        eave_height: 5.0,
+        ridge_height: 5.0,
+    })
+    .unwrap()];
     let run = MonteCarlo::builder(sc.clone())
         .flights(300)
         .seed(4)
@@ -210,8 +254,14 @@ fn wide_wall_is_always_hit_far_wall_never() {
 
 #[test]
 fn facade_probabilities_from_a_run() {
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
-    sc.facades = vec![Facade::new(DVec3::new(20.0, -1000.0, 0.0), 1e4, 1e4, 0.0).unwrap()];
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
+    sc.facades = vec![Facade::new(FacadeSpec {
+        bottom_centre: DVec3::new(20.0, -1000.0, 0.0),
+        width: 1e4,
+        height: 1e4,
+        heading: 0.0,
+    })
+    .unwrap()];
     let run = MonteCarlo::builder(sc.clone())
         .flights(200)
         .seed(2)
@@ -262,21 +312,36 @@ fn start_inside_a_building_and_bad_targets_are_errors() {
         })
     ));
     assert!(matches!(
-        Facade::new(DVec3::ZERO, 0.0, 1.0, 0.0),
+        Facade::new(FacadeSpec {
+            bottom_centre: DVec3::ZERO,
+            width: 0.0,
+            height: 1.0,
+            heading: 0.0
+        }),
         Err(Error::InvalidParameter {
             name: "facade.width",
             ..
         })
     ));
     assert!(matches!(
-        Facade::new(DVec3::ZERO, 1.0, -1.0, 0.0),
+        Facade::new(FacadeSpec {
+            bottom_centre: DVec3::ZERO,
+            width: 1.0,
+            height: -1.0,
+            heading: 0.0
+        }),
         Err(Error::InvalidParameter {
             name: "facade.height",
             ..
         })
     ));
     assert!(matches!(
-        Facade::new(DVec3::new(f64::NAN, 0.0, 0.0), 1.0, 1.0, 0.0),
+        Facade::new(FacadeSpec {
+            bottom_centre: DVec3::new(f64::NAN, 0.0, 0.0),
+            width: 1.0,
+            height: 1.0,
+            heading: 0.0
+        }),
         Err(Error::InvalidParameter {
             name: "facade.bottom_centre",
             ..
@@ -287,7 +352,7 @@ fn start_inside_a_building_and_bad_targets_are_errors() {
 #[test]
 fn source_building_as_target_catches_panels_falling_back() {
     // At 90° (wind along the ridge) Kordi et al. saw panels land back on the roof.
-    let mut sc = kordi_paper_scenario(90.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(90.0).unwrap();
     sc.buildings = vec![Building::kordi(90f64.to_radians())];
     let run = MonteCarlo::builder(sc.clone())
         .flights(300)

@@ -5,8 +5,10 @@ use glam::{DQuat, DVec3};
 use std::sync::Arc;
 use windborne::montecarlo::MonteCarlo;
 use windborne::prelude::*;
-use windborne::scenario::{kordi_paper_scenario, kordi_scenario_with, start_state, KordiField, MEAN_ROOF_HEIGHT};
-use windborne::targets::Building;
+use windborne::scenario::{
+    kordi_paper_scenario_deg, kordi_scenario_with_deg, start_state, KordiField, MEAN_ROOF_HEIGHT,
+};
+use windborne::targets::{Building, BuildingSpec};
 use windborne::wind::{BoundaryLayer, BuildingWake, GridPlacement, GriddedField, WindField, WindFieldSpec};
 
 fn kordi_flight(direction_deg: f64, field: WindFieldSpec, building: bool) -> Simulation {
@@ -186,7 +188,7 @@ fn a_turned_grid_turns_the_flight() {
 #[test]
 fn the_source_building_catches_panels_and_is_counted_apart() {
     // at 90° (wind along the ridge) many panels come down on their own roof
-    let sc = kordi_scenario_with(90.0, KordiField::Uniform, true).unwrap();
+    let sc = kordi_scenario_with_deg(90.0, KordiField::Uniform, true).unwrap();
     let run = MonteCarlo::builder(sc)
         .flights(400)
         .seed(5)
@@ -212,7 +214,7 @@ fn the_source_building_catches_panels_and_is_counted_apart() {
     assert_eq!(c.landing_x.count, contacts);
     assert!((t.tally.contact_fraction() - contacts as f64 / 400.0).abs() < 1e-15);
     // the paper's scenario has no building: the same flights never end on one
-    let paper = MonteCarlo::builder(kordi_paper_scenario(90.0).unwrap())
+    let paper = MonteCarlo::builder(kordi_paper_scenario_deg(90.0).unwrap())
         .flights(400)
         .seed(5)
         .build()
@@ -242,7 +244,15 @@ fn bad_fields_are_typed_errors() {
         })
     ));
     // a zero-size building for the wake
-    let zero = Building::new(DVec3::ZERO, 9.0, 10.0, 0.0, 6.0, 7.0).and_then(|b| {
+    let zero = Building::new(BuildingSpec {
+        centre: DVec3::ZERO,
+        width: 9.0,
+        length: 10.0,
+        heading: 0.0,
+        eave_height: 6.0,
+        ridge_height: 7.0,
+    })
+    .and_then(|b| {
         BuildingWake::new(
             BoundaryLayer::open_country(6.76).unwrap(),
             windborne::wind::WakeGeometry {
@@ -264,7 +274,7 @@ fn bad_fields_are_typed_errors() {
 #[cfg(feature = "serde")]
 fn bad_field_json_is_refused() {
     // scenario JSON: unknown fields in a profile, and a gridded field whose file is missing
-    let mut sc = kordi_paper_scenario(0.0).unwrap();
+    let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
     sc.wind_field = KordiField::Profile.field(0.0).unwrap();
     let json = serde_json::to_string(&sc).unwrap();
     let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();
@@ -281,9 +291,9 @@ fn bad_field_json_is_refused() {
 
 #[test]
 fn the_committed_cfd_fields_are_sane() {
-    use windborne::scenario::{kordi_cfd_field, CFD_DIRECTIONS};
-    for &d in &CFD_DIRECTIONS {
-        let g = kordi_cfd_field(d).unwrap_or_else(|e| panic!("{d}°: {e}"));
+    use windborne::scenario::{kordi_cfd_field_deg, CFD_DIRECTIONS_DEG};
+    for &d in &CFD_DIRECTIONS_DEG {
+        let g = kordi_cfd_field_deg(d).unwrap_or_else(|e| panic!("{d}°: {e}"));
         // upstream at mean roof height: the undisturbed profile, u ≈ 1
         let up = g.velocity(DVec3::new(-11.5, MEAN_ROOF_HEIGHT, 0.0), 0.0);
         assert!(
@@ -314,5 +324,5 @@ fn the_committed_cfd_fields_are_sane() {
             assert!(g.velocity(p, 0.0).is_finite());
         }
     }
-    assert!(kordi_cfd_field(22.5).is_err());
+    assert!(kordi_cfd_field_deg(22.5).is_err());
 }

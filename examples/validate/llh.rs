@@ -5,7 +5,7 @@ use super::support::Chart;
 use super::{Case, DIRS};
 use std::fmt::Write as _;
 use std::path::Path;
-use windborne::scenario::kordi_paper_scenario;
+use windborne::scenario::kordi_paper_scenario_deg;
 use windborne::studies::{lin_letchford_holmes, SpeedPoint};
 
 /// Appends the section to `md` and writes `lin_letchford_holmes.svg` into `fig_dir`.
@@ -26,7 +26,11 @@ pub fn section(md: &mut String, cases: &[Case], fig_dir: &Path) -> std::io::Resu
             .enumerate()
             .flat_map(|(d, r)| {
                 let ratio = cases[k].params[d].get(2).copied().unwrap_or(1.0);
-                let x0 = kordi_paper_scenario(DIRS[d]).expect("preset").initial_state.position.x;
+                let x0 = kordi_paper_scenario_deg(DIRS[d])
+                    .expect("preset")
+                    .initial_state
+                    .position
+                    .x;
                 r.outcomes
                     .iter()
                     .flat_map(move |o| SpeedPoint::of_flight(o, &plate, 1.225, 9.81, ratio, x0))

@@ -21,8 +21,8 @@ use windborne::aero::AnalyticPlate;
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
 use windborne::scenario::{
-    kordi_paper_scenario, kordi_roof_pressure, kordi_scenario_with, wind_tunnel_targets, KordiField, Scenario,
-    KORDI_INTERNAL_CP, PAPER_SIMULATED,
+    kordi_paper_scenario_deg, kordi_roof_pressure_deg, kordi_scenario_with_deg, wind_tunnel_targets_deg, KordiField,
+    Scenario, KORDI_INTERNAL_CP, PAPER_SIMULATED,
 };
 use windborne::stats::{describe, fit_gumbel, fit_lognormal, ks_gumbel, ks_lognormal, GaussianKde};
 use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
@@ -127,19 +127,19 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
     // (i) with other reaches of the load
     let mut reach_sensitivity: Vec<Vec<(f64, f64, f64)>> = vec![Vec::new(); 5];
     for (d, &dir) in DIRS.iter().enumerate() {
-        let base = kordi_paper_scenario(dir)?;
-        let wake = kordi_scenario_with(dir, KordiField::PrimeWake, true)?;
-        let cfd = kordi_scenario_with(dir, KordiField::Cfd, true)?;
+        let base = kordi_paper_scenario_deg(dir)?;
+        let wake = kordi_scenario_with_deg(dir, KordiField::PrimeWake, true)?;
+        let cfd = kordi_scenario_with_deg(dir, KordiField::Cfd, true)?;
         let mut local = cfd.clone();
         local.gust = GustSpec::LocalTurbulence(LocalTurbulenceGust::isotropic());
         let suction = |sc: &Scenario, internal_cp: f64| -> windborne::Result<Scenario> {
             let mut sc = sc.clone();
-            sc.surface_pressure = Some(kordi_roof_pressure(dir, internal_cp)?);
+            sc.surface_pressure = Some(kordi_roof_pressure_deg(dir, internal_cp)?);
             Ok(sc)
         };
         let cfd_suction = suction(&cfd, KORDI_INTERNAL_CP)?;
         let local_suction = suction(&local, KORDI_INTERNAL_CP)?;
-        let targets = TargetStats::from(wind_tunnel_targets(dir).expect("tabulated"));
+        let targets = TargetStats::from(wind_tunnel_targets_deg(dir).expect("tabulated"));
         let GustSpec::Uniform(g) = &base.gust else {
             unreachable!()
         };
@@ -248,7 +248,7 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
         let mut max_err: f64 = 0.0;
         for (d, &dir) in DIRS.iter().enumerate() {
             let s = case.runs[d].summary.totals();
-            let t = wind_tunnel_targets(dir).expect("tabulated");
+            let t = wind_tunnel_targets_deg(dir).expect("tabulated");
             let p = PAPER_SIMULATED[d];
             let tx = t.x_mean.expect("x");
             let e = (s.landing_x.mean - tx) / tx;
@@ -293,7 +293,7 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
     );
     let _ = writeln!(md, "|{}", "---|".repeat(2 * NAMES.len() + 6));
     for (d, &dir) in DIRS.iter().enumerate() {
-        let t = wind_tunnel_targets(dir).expect("tabulated");
+        let t = wind_tunnel_targets_deg(dir).expect("tabulated");
         let p = PAPER_SIMULATED[d];
         let tx = t.x_mean.expect("x");
         let xs: Vec<String> = cases
@@ -327,7 +327,7 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
     for (k, case) in cases.iter().enumerate() {
         let (mut ex, mut ev) = (0.0f64, 0.0f64);
         for (d, &dir) in DIRS.iter().enumerate() {
-            let t = wind_tunnel_targets(dir).expect("tabulated");
+            let t = wind_tunnel_targets_deg(dir).expect("tabulated");
             let s = case.runs[d].summary.totals();
             ex = ex.max(((s.landing_x.mean - t.x_mean.expect("x")) / t.x_mean.expect("x")).abs());
             if let Some(v) = t.v_mag_mean {
@@ -362,7 +362,7 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
     let _ = writeln!(md, "|{}", "---|".repeat(INTERNAL_CPS.len() + 3));
     let sensitivity_rows = |md: &mut String, table: &[Vec<(f64, f64, f64)>]| {
         for (d, &dir) in DIRS.iter().enumerate() {
-            let t = wind_tunnel_targets(dir).expect("tabulated");
+            let t = wind_tunnel_targets_deg(dir).expect("tabulated");
             let tx = t.x_mean.expect("x");
             let cell = |x: f64, v: f64, c: f64| format!("{x:.1} ({:+.0} %), {v:.2}, {c:.2}", 100.0 * (x - tx) / tx);
             let f = cases[4].runs[d].summary.totals();

@@ -197,7 +197,7 @@ impl<X> Drop for WakeOnPanic<'_, X> {
 mod tests {
     use super::*;
     use crate::montecarlo::Record;
-    use crate::scenario::kordi_paper_scenario;
+    use crate::scenario::kordi_paper_scenario_deg;
 
     #[test]
     fn an_error_that_is_not_a_flight_failure_ends_the_run_with_it() {
@@ -205,7 +205,7 @@ mod tests {
         // for task 5's fold): the run must return that error on every thread count, not hang
         let bad = Error::FlightOver { time: 1.25 };
         for threads in [1, 2, 3] {
-            let mc = MonteCarlo::builder(kordi_paper_scenario(0.0).unwrap())
+            let mc = MonteCarlo::builder(kordi_paper_scenario_deg(0.0).unwrap())
                 .flights(40 * TASK)
                 .threads(threads)
                 .build()

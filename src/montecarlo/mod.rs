@@ -74,9 +74,9 @@ pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
 /// flights by default) merge to the whole run bit for bit:
 /// ```
 /// use windborne::montecarlo::MonteCarlo;
-/// use windborne::scenario::kordi_scenario;
+/// use windborne::scenario::kordi_scenario_deg;
 ///
-/// let mc = MonteCarlo::builder(kordi_scenario(0.0)?).flights(2048).seed(7).build()?;
+/// let mc = MonteCarlo::builder(kordi_scenario_deg(0.0)?).flights(2048).seed(7).build()?;
 /// let all = mc.run_summary()?.totals();
 /// let halves = mc.run_range(0..1024)?.merge(mc.run_range(1024..2048)?)?;
 /// assert_eq!(halves.totals(), all);

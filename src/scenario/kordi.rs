@@ -215,7 +215,7 @@ pub fn start_state(direction: f64) -> RigidState {
 /// # Errors
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` when it
 /// is not finite.
-pub fn interpolated_row(direction_deg: f64) -> Result<KordiRow> {
+pub fn interpolated_row_deg(direction_deg: f64) -> Result<KordiRow> {
     let d = finite("direction_deg", direction_deg)?.abs().min(60.0);
     let k = KORDI_ROWS.iter().position(|r| r.direction_deg >= d).unwrap_or(4);
     if KORDI_ROWS[k].direction_deg == d || k == 0 {
@@ -246,9 +246,9 @@ pub fn interpolated_row(direction_deg: f64) -> Result<KordiRow> {
 /// The preset gust factors for a direction: midpoints of the (interpolated) Table 3 ranges.
 ///
 /// # Errors
-/// Those of [`interpolated_row`].
-pub fn preset_gust_factors(direction_deg: f64) -> Result<(f64, f64)> {
-    let r = interpolated_row(direction_deg)?;
+/// Those of [`interpolated_row_deg`].
+pub fn preset_gust_factors_deg(direction_deg: f64) -> Result<(f64, f64)> {
+    let r = interpolated_row_deg(direction_deg)?;
     Ok((
         0.5 * (r.vertical_range.0 + r.vertical_range.1),
         0.5 * (r.lateral_range.0 + r.lateral_range.1),
@@ -315,13 +315,13 @@ impl KordiField {
                 profile()?,
                 &Building::kordi(finite("direction_deg", direction_deg)?.to_radians()),
             )?),
-            KordiField::Cfd => WindFieldSpec::Gridded(kordi_cfd_field(direction_deg)?),
+            KordiField::Cfd => WindFieldSpec::Gridded(kordi_cfd_field_deg(direction_deg)?),
         })
     }
 }
 
 /// Directions with a committed CFD field, degrees.
-pub const CFD_DIRECTIONS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
+pub const CFD_DIRECTIONS_DEG: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 
 /// The committed CFD field of the Kordi building for a tabulated direction (see
 /// [`KordiField::Cfd`]): loaded from `data/cfd/kordi_<θ>.wbg.gz` under the crate's directory
@@ -332,14 +332,14 @@ pub const CFD_DIRECTIONS: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` for an
 /// untabulated direction; [`GridError`](crate::error::GridError) for a missing or unreadable
 /// file.
-pub fn kordi_cfd_field(direction_deg: f64) -> Result<GriddedField> {
+pub fn kordi_cfd_field_deg(direction_deg: f64) -> Result<GriddedField> {
     kordi_placed_grid(GriddedField::load(cfd_data(direction_deg, ".wbg.gz")?)?)
 }
 
 /// `data/cfd/kordi_<θ><suffix>` under the crate's directory, for a tabulated CFD direction.
 fn cfd_data(direction_deg: f64, suffix: &str) -> Result<std::path::PathBuf> {
     let d = finite("direction_deg", direction_deg)?;
-    if !CFD_DIRECTIONS.contains(&d) {
+    if !CFD_DIRECTIONS_DEG.contains(&d) {
         return Err(Error::InvalidParameter {
             name: "direction_deg",
             value: d,
@@ -363,7 +363,7 @@ pub const KORDI_INTERNAL_CP: f64 = 0.18;
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg`
 /// (untabulated) or `surface_pressure.internal_cp` (not finite);
 /// [`GridError`](crate::error::GridError) for a missing or unreadable file.
-pub fn kordi_roof_pressure(direction_deg: f64, internal_cp: f64) -> Result<SurfacePressureLoad> {
+pub fn kordi_roof_pressure_deg(direction_deg: f64, internal_cp: f64) -> Result<SurfacePressureLoad> {
     let map = RoofPressureMap::load(cfd_data(direction_deg, "_roof_cp.csv")?)?;
     SurfacePressureLoad::new(
         Building::kordi(direction_deg.to_radians()),
@@ -397,9 +397,9 @@ pub fn kordi_placed_grid(grid: GriddedField) -> Result<GriddedField> {
 /// # Errors
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` when it
 /// is not finite.
-pub fn kordi_paper_scenario(direction_deg: f64) -> Result<Scenario> {
-    let row = interpolated_row(direction_deg)?;
-    let (dv, dw) = preset_gust_factors(direction_deg)?;
+pub fn kordi_paper_scenario_deg(direction_deg: f64) -> Result<Scenario> {
+    let row = interpolated_row_deg(direction_deg)?;
+    let (dv, dw) = preset_gust_factors_deg(direction_deg)?;
     Ok(Scenario {
         name: format!("Kordi et al. (2010) roof panel, θ_w = {direction_deg}°"),
         plate: Plate::roof_sheathing(),
@@ -412,15 +412,15 @@ pub fn kordi_paper_scenario(direction_deg: f64) -> Result<Scenario> {
     })
 }
 
-/// [`kordi_paper_scenario`] with the mean wind field `field` and, when `source_building`,
+/// [`kordi_paper_scenario_deg`] with the mean wind field `field` and, when `source_building`,
 /// the source building as a solid target ([`Building::kordi`]): a panel that comes down on its
 /// own roof or against its walls ends there (its contact is counted apart from the ground
 /// landings).
 ///
 /// # Errors
-/// Those of [`kordi_paper_scenario`] and [`KordiField::field`].
-pub fn kordi_scenario_with(direction_deg: f64, field: KordiField, source_building: bool) -> Result<Scenario> {
-    let mut sc = kordi_paper_scenario(direction_deg)?;
+/// Those of [`kordi_paper_scenario_deg`] and [`KordiField::field`].
+pub fn kordi_scenario_with_deg(direction_deg: f64, field: KordiField, source_building: bool) -> Result<Scenario> {
+    let mut sc = kordi_paper_scenario_deg(direction_deg)?;
     sc.wind_field = field.field(direction_deg)?;
     if source_building {
         sc.buildings = vec![Building::kordi(direction_deg.to_radians())];
@@ -433,21 +433,21 @@ pub fn kordi_scenario_with(direction_deg: f64, field: KordiField, source_buildin
     Ok(sc)
 }
 
-/// The default Kordi et al. (2010) scenario: the paper's ([`kordi_paper_scenario`]) with the
+/// The default Kordi et al. (2010) scenario: the paper's ([`kordi_paper_scenario_deg`]) with the
 /// source building as a solid, in the paper's uniform wind.
 ///
 /// The field stays uniform because the validation (VALIDATION.md, case (d)) does not show the
 /// published wake fitting the tunnel better in every direction; the other fields are available
-/// by name through [`kordi_scenario_with`].
+/// by name through [`kordi_scenario_with_deg`].
 ///
 /// # Errors
-/// Those of [`kordi_paper_scenario`].
-pub fn kordi_scenario(direction_deg: f64) -> Result<Scenario> {
-    kordi_scenario_with(direction_deg, KordiField::Uniform, true)
+/// Those of [`kordi_paper_scenario_deg`].
+pub fn kordi_scenario_deg(direction_deg: f64) -> Result<Scenario> {
+    kordi_scenario_with_deg(direction_deg, KordiField::Uniform, true)
 }
 
 /// The wind-tunnel targets for a tabulated direction (0, 15, 30, 45, 60), if any.
-pub fn wind_tunnel_targets(direction_deg: f64) -> Option<WindTunnelTargets> {
+pub fn wind_tunnel_targets_deg(direction_deg: f64) -> Option<WindTunnelTargets> {
     WIND_TUNNEL.iter().copied().find(|t| t.direction_deg == direction_deg)
 }
 
@@ -486,19 +486,19 @@ mod tests {
 
     #[test]
     fn interpolation_rules() {
-        let r = interpolated_row(22.5).unwrap();
+        let r = interpolated_row_deg(22.5).unwrap();
         assert_relative_eq!(r.speed_mean, 43.0);
         assert_relative_eq!(r.speed_std, 1.5);
         assert_eq!(r.flights, 1750);
         assert_relative_eq!(r.vertical_range.0, 0.43);
-        let neg = interpolated_row(-22.5).unwrap();
+        let neg = interpolated_row_deg(-22.5).unwrap();
         assert_eq!(neg.speed_mean, r.speed_mean);
-        let far = interpolated_row(80.0).unwrap();
+        let far = interpolated_row_deg(80.0).unwrap();
         assert_eq!(far.speed_mean, 38.0);
         assert_eq!(far.lateral_range, (0.75, 0.91));
-        let (dv, dw) = preset_gust_factors(0.0).unwrap();
+        let (dv, dw) = preset_gust_factors_deg(0.0).unwrap();
         assert_relative_eq!(dv, 0.255);
         assert_relative_eq!(dw, 0.64);
-        assert!(interpolated_row(f64::NAN).is_err());
+        assert!(interpolated_row_deg(f64::NAN).is_err());
     }
 }

@@ -2,11 +2,15 @@
 
 mod kordi;
 
+mod radians;
+
+pub use radians::{kordi_cfd_field, kordi_paper_scenario, kordi_roof_pressure, kordi_scenario, kordi_scenario_with};
+
 pub use kordi::{
-    interpolated_row, kordi_cfd_field, kordi_paper_scenario, kordi_placed_grid, kordi_roof_pressure, kordi_scenario,
-    kordi_scenario_with, preset_gust_factors, start_state, wind_tunnel_targets, KordiField, KordiRow,
-    WindTunnelTargets, CFD_DIRECTIONS, KORDI_INTERNAL_CP, KORDI_ROWS, MEAN_ROOF_HEIGHT, PAPER_SIMULATED, RELEASE_POINT,
-    ROOF_ANGLE_DEG, WIND_TUNNEL,
+    interpolated_row_deg, kordi_cfd_field_deg, kordi_paper_scenario_deg, kordi_placed_grid, kordi_roof_pressure_deg,
+    kordi_scenario_deg, kordi_scenario_with_deg, preset_gust_factors_deg, start_state, wind_tunnel_targets_deg,
+    KordiField, KordiRow, WindTunnelTargets, CFD_DIRECTIONS_DEG, KORDI_INTERNAL_CP, KORDI_ROWS, MEAN_ROOF_HEIGHT,
+    PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
 
 /// Re-exported from [`crate::geometry`], its home (kept here for existing callers).
@@ -126,10 +130,10 @@ impl Scenario {
     /// ```
     /// use windborne::aero::AnalyticPlate;
     /// use windborne::prelude::*;
-    /// use windborne::scenario::kordi_scenario;
+    /// use windborne::scenario::kordi_scenario_deg;
     ///
     /// // one deterministic flight of the 0° preset, at the Table 1 mean speed and no gusts
-    /// let mut sc = kordi_scenario(0.0)?;
+    /// let mut sc = kordi_scenario_deg(0.0)?;
     /// sc.gust = GustSpec::None;
     /// let mut sim = sc.simulation(AnalyticPlate::default())?;
     /// sim.restart(sc.initial_state, MeanWind::new(56.0), windborne::rng::flight_rng(0, 0))?;

@@ -190,17 +190,17 @@ pub struct CalibrationResult {
 /// # Examples
 /// ```
 /// use windborne::aero::AnalyticPlate;
-/// use windborne::scenario::{kordi_paper_scenario, wind_tunnel_targets};
+/// use windborne::scenario::{kordi_paper_scenario_deg, wind_tunnel_targets_deg};
 /// use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
 ///
 /// // the 30° vertical gust factor against the tunnel's landing statistics (a small run)
 /// let cal = calibrate(&Calibration {
-///     scenario: kordi_paper_scenario(30.0)?,
+///     scenario: kordi_paper_scenario_deg(30.0)?,
 ///     coefficients: AnalyticPlate::default(),
 ///     flights: 100,
 ///     seed: 1,
 ///     parameters: vec![(Parameter::VerticalGust, vec![0.0, 0.25, 0.5])],
-///     targets: TargetStats::from(wind_tunnel_targets(30.0).expect("tabulated")),
+///     targets: TargetStats::from(wind_tunnel_targets_deg(30.0).expect("tabulated")),
 ///     refine_halvings: 0,
 /// })?;
 /// assert_eq!(cal.evaluations, 3);

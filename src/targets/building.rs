@@ -57,44 +57,41 @@ pub struct Building {
     to_local_turn: (f64, f64),
 }
 
-/// Serialised form of a [`Building`].
-#[cfg(feature = "serde")]
-#[derive(serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct BuildingSpec {
-    centre: DVec3,
-    width: f64,
-    length: f64,
-    heading: f64,
-    eave_height: f64,
-    ridge_height: f64,
+/// The dimensions of a [`Building`], by name: what [`Building::new`] takes and what a
+/// building serialises as.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct BuildingSpec {
+    /// Footprint centre (x, base height, z), m.
+    pub centre: DVec3,
+    /// Width across the ridge, m (> 0).
+    pub width: f64,
+    /// Length along the ridge, m (> 0).
+    pub length: f64,
+    /// Heading a of the rotation R_y(a) from the building's axes to the global axes, rad.
+    pub heading: f64,
+    /// Eave height above the base, m (> 0).
+    pub eave_height: f64,
+    /// Ridge height above the base, m (≥ `eave_height`; equal: a flat roof).
+    pub ridge_height: f64,
 }
 
-#[cfg(feature = "serde")]
 impl TryFrom<BuildingSpec> for Building {
     type Error = Error;
     fn try_from(b: BuildingSpec) -> Result<Self> {
-        Building::new(b.centre, b.width, b.length, b.heading, b.eave_height, b.ridge_height)
+        Building::new(b)
     }
 }
 
-#[cfg(feature = "serde")]
 impl From<Building> for BuildingSpec {
     fn from(b: Building) -> Self {
-        BuildingSpec {
-            centre: b.centre,
-            width: b.width,
-            length: b.length,
-            heading: b.heading,
-            eave_height: b.eave_height,
-            ridge_height: b.ridge_height,
-        }
+        b.spec()
     }
 }
 
 impl Building {
-    /// A building: footprint centre (x, base height, z), width across the ridge, length along
-    /// it, heading (rad, the rotation R_y), eave and ridge heights above the base (m).
+    /// A building of the given dimensions ([`BuildingSpec`]).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] naming `building.*`: sizes or heights ≤ 0 or non-finite,
@@ -103,22 +100,32 @@ impl Building {
     /// # Examples
     /// ```
     /// use windborne::glam::DVec3;
-    /// use windborne::targets::Building;
+    /// use windborne::targets::{Building, BuildingSpec};
     ///
     /// // a 10 × 12 m house 40 m downwind, eaves 3 m, ridge 5 m, ridge along the wind's normal
-    /// let house = Building::new(DVec3::new(40.0, 0.0, 0.0), 10.0, 12.0, 0.0, 3.0, 5.0)?;
+    /// let spec = BuildingSpec {
+    ///     centre: DVec3::new(40.0, 0.0, 0.0),
+    ///     width: 10.0,
+    ///     length: 12.0,
+    ///     heading: 0.0,
+    ///     eave_height: 3.0,
+    ///     ridge_height: 5.0,
+    /// };
+    /// let house = Building::new(spec)?;
     /// assert!(house.contains(DVec3::new(40.0, 4.9, 0.0)) && !house.contains(DVec3::new(40.0, 5.1, 0.0)));
-    /// assert!(Building::new(DVec3::ZERO, 10.0, 12.0, 0.0, 3.0, 2.0).is_err()); // ridge below eaves
+    /// // the ridge below the eaves
+    /// assert!(Building::new(BuildingSpec { ridge_height: 2.0, ..spec }).is_err());
     /// # Ok::<(), windborne::Error>(())
     /// ```
-    pub fn new(
-        centre: DVec3,
-        width: f64,
-        length: f64,
-        heading: f64,
-        eave_height: f64,
-        ridge_height: f64,
-    ) -> Result<Self> {
+    pub fn new(spec: BuildingSpec) -> Result<Self> {
+        let BuildingSpec {
+            centre,
+            width,
+            length,
+            heading,
+            eave_height,
+            ridge_height,
+        } = spec;
         finite_vec("building.centre", centre)?;
         positive("building.width", width)?;
         positive("building.length", length)?;
@@ -151,7 +158,27 @@ impl Building {
     /// 9.14 m × 10.38 m, eaves 6 m, pitch 1:3 (ridge 7.52 m), centred at the origin and turned
     /// by R_y(−θ_w) like the release point.
     pub fn kordi(direction: f64) -> Self {
-        Self::new(DVec3::ZERO, 9.14, 10.38, -direction, 6.0, 6.0 + 9.14 / 6.0).expect("valid preset")
+        Self::new(BuildingSpec {
+            centre: DVec3::ZERO,
+            width: 9.14,
+            length: 10.38,
+            heading: -direction,
+            eave_height: 6.0,
+            ridge_height: 6.0 + 9.14 / 6.0,
+        })
+        .expect("valid preset")
+    }
+
+    /// The dimensions it was built from.
+    pub fn spec(&self) -> BuildingSpec {
+        BuildingSpec {
+            centre: self.centre,
+            width: self.width,
+            length: self.length,
+            heading: self.heading,
+            eave_height: self.eave_height,
+            ridge_height: self.ridge_height,
+        }
     }
 
     /// The same building moved so that its footprint centre is at (x, z) and its base at y.
@@ -160,14 +187,7 @@ impl Building {
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `building.centre`
     /// when it is not finite.
     pub fn with_centre(&self, centre: DVec3) -> Result<Self> {
-        Self::new(
-            centre,
-            self.width,
-            self.length,
-            self.heading,
-            self.eave_height,
-            self.ridge_height,
-        )
+        Self::new(BuildingSpec { centre, ..self.spec() })
     }
 
     fn prepare(&mut self) {
@@ -391,20 +411,71 @@ mod tests {
             Err(Error::InvalidParameter { name, .. }) => name,
             _ => panic!(),
         };
-        assert_eq!(name(Building::new(c, 0.0, 10.0, 0.0, 6.0, 7.0)), "building.width");
-        assert_eq!(name(Building::new(c, 9.0, -1.0, 0.0, 6.0, 7.0)), "building.length");
         assert_eq!(
-            name(Building::new(c, 9.0, 10.0, 0.0, 6.0, 5.0)),
+            name(Building::new(BuildingSpec {
+                centre: c,
+                width: 0.0,
+                length: 10.0,
+                heading: 0.0,
+                eave_height: 6.0,
+                ridge_height: 7.0
+            })),
+            "building.width"
+        );
+        assert_eq!(
+            name(Building::new(BuildingSpec {
+                centre: c,
+                width: 9.0,
+                length: -1.0,
+                heading: 0.0,
+                eave_height: 6.0,
+                ridge_height: 7.0
+            })),
+            "building.length"
+        );
+        assert_eq!(
+            name(Building::new(BuildingSpec {
+                centre: c,
+                width: 9.0,
+                length: 10.0,
+                heading: 0.0,
+                eave_height: 6.0,
+                ridge_height: 5.0
+            })),
             "building.ridge_height"
         );
         assert_eq!(
-            name(Building::new(DVec3::new(f64::NAN, 0.0, 0.0), 9.0, 10.0, 0.0, 6.0, 7.0)),
+            name(Building::new(BuildingSpec {
+                centre: DVec3::new(f64::NAN, 0.0, 0.0),
+                width: 9.0,
+                length: 10.0,
+                heading: 0.0,
+                eave_height: 6.0,
+                ridge_height: 7.0
+            })),
             "building.centre"
         );
         assert_eq!(
-            name(Building::new(c, 9.0, 10.0, f64::NAN, 6.0, 7.0)),
+            name(Building::new(BuildingSpec {
+                centre: c,
+                width: 9.0,
+                length: 10.0,
+                heading: f64::NAN,
+                eave_height: 6.0,
+                ridge_height: 7.0
+            })),
             "building.heading"
         );
-        assert_eq!(name(Building::new(c, 9.0, 10.0, 0.0, 0.0, 7.0)), "building.eave_height");
+        assert_eq!(
+            name(Building::new(BuildingSpec {
+                centre: c,
+                width: 9.0,
+                length: 10.0,
+                heading: 0.0,
+                eave_height: 0.0,
+                ridge_height: 7.0
+            })),
+            "building.eave_height"
+        );
     }
 }

@@ -21,34 +21,32 @@ pub struct Facade {
     tangent: DVec3,
 }
 
-/// Serialised form of a [`Facade`].
-#[cfg(feature = "serde")]
-#[derive(serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FacadeSpec {
-    bottom_centre: DVec3,
-    width: f64,
-    height: f64,
-    heading: f64,
+/// The placement and size of a [`Facade`], by name: what [`Facade::new`] takes and what a
+/// facade serialises as.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct FacadeSpec {
+    /// Centre of the bottom edge, m.
+    pub bottom_centre: DVec3,
+    /// Width, m (> 0).
+    pub width: f64,
+    /// Height, m (> 0).
+    pub height: f64,
+    /// Heading a: the outward normal is R_y(a)·(−1, 0, 0), rad.
+    pub heading: f64,
 }
 
-#[cfg(feature = "serde")]
 impl TryFrom<FacadeSpec> for Facade {
     type Error = crate::Error;
     fn try_from(f: FacadeSpec) -> Result<Self> {
-        Facade::new(f.bottom_centre, f.width, f.height, f.heading)
+        Facade::new(f)
     }
 }
 
-#[cfg(feature = "serde")]
 impl From<Facade> for FacadeSpec {
     fn from(f: Facade) -> Self {
-        FacadeSpec {
-            bottom_centre: f.bottom_centre,
-            width: f.width,
-            height: f.height,
-            heading: f.heading,
-        }
+        f.spec()
     }
 }
 
@@ -81,7 +79,13 @@ impl Facade {
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
     /// `facade.bottom_centre`, `facade.width`, `facade.height` or `facade.heading`.
-    pub fn new(bottom_centre: DVec3, width: f64, height: f64, heading: f64) -> Result<Self> {
+    pub fn new(spec: FacadeSpec) -> Result<Self> {
+        let FacadeSpec {
+            bottom_centre,
+            width,
+            height,
+            heading,
+        } = spec;
         finite_vec("facade.bottom_centre", bottom_centre)?;
         positive("facade.width", width)?;
         positive("facade.height", height)?;
@@ -97,6 +101,16 @@ impl Facade {
         })
     }
 
+    /// The placement and size it was built from.
+    pub fn spec(&self) -> FacadeSpec {
+        FacadeSpec {
+            bottom_centre: self.bottom_centre,
+            width: self.width,
+            height: self.height,
+            heading: self.heading,
+        }
+    }
+
     /// An unbounded vertical plane x = `x` facing upwind (the paper's recording planes), as a
     /// facade 1e9 m wide and tall.
     ///
@@ -104,7 +118,12 @@ impl Facade {
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
     /// `facade.bottom_centre` when `x` is not finite.
     pub fn plane_x(x: f64) -> Result<Self> {
-        Self::new(DVec3::new(x, -5e8, 0.0), 1e9, 1e9, 0.0)
+        Self::new(FacadeSpec {
+            bottom_centre: DVec3::new(x, -5e8, 0.0),
+            width: 1e9,
+            height: 1e9,
+            heading: 0.0,
+        })
     }
 
     /// Outward unit normal.

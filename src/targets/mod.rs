@@ -9,5 +9,5 @@ mod building;
 mod facade;
 
 pub(crate) use building::check_outside;
-pub use building::{Building, Face};
-pub use facade::{Facade, FacadePass};
+pub use building::{Building, BuildingSpec, Face};
+pub use facade::{Facade, FacadePass, FacadeSpec};

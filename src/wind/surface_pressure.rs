@@ -329,11 +329,20 @@ impl SurfacePressureLoad {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::targets::BuildingSpec;
     use approx::assert_relative_eq;
 
     /// A flat-roofed block (eave = ridge = 5 m), 20 × 20 m, centred at the origin.
     fn flat_building() -> Building {
-        Building::new(DVec3::ZERO, 20.0, 20.0, 0.0, 5.0, 5.0).unwrap()
+        Building::new(BuildingSpec {
+            centre: DVec3::ZERO,
+            width: 20.0,
+            length: 20.0,
+            heading: 0.0,
+            eave_height: 5.0,
+            ridge_height: 5.0,
+        })
+        .unwrap()
     }
 
     fn map_of(f: impl Fn(f64, f64) -> f64) -> RoofPressureMap {
