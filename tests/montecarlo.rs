@@ -1,6 +1,7 @@
 //! Monte Carlo engine: reproducibility, thread independence, sharding, failures, input errors.
 
 use windborne::aero::{AeroCoefficients, AnalyticPlate, CoefficientModel};
+use windborne::glam::DVec3;
 use windborne::gust::{GustSpec, StagePattern, UniformGust};
 use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
@@ -399,4 +400,56 @@ fn a_scenario_builds_its_flight_and_rejects_bad_parts() {
         Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "time_step"),
         other => panic!("{other:?}"),
     }
+}
+
+/// A user gust model outside `GustSpec`: a steady vertical gust δ_v for the first second.
+#[derive(Debug, Clone)]
+struct StartUpdraft(f64);
+
+impl windborne::gust::GustModel for StartUpdraft {
+    fn reset(&mut self, _rng: &mut windborne::rng::FlightRng) {}
+    fn gust(&mut self, clock: windborne::gust::StageClock, _rng: &mut windborne::rng::FlightRng) -> DVec3 {
+        if clock.time < 1.0 {
+            DVec3::new(0.0, self.0, 0.0)
+        } else {
+            DVec3::ZERO
+        }
+    }
+}
+
+#[test]
+fn any_gust_model_flies_in_monte_carlo() {
+    // a model of the crate's own used directly, not through GustSpec: the same bits
+    let sc = kordi_paper_scenario_deg(0.0).unwrap();
+    let GustSpec::Uniform(uniform) = sc.gust.clone() else {
+        panic!("the preset has uniform gusts")
+    };
+    let spec = MonteCarlo::builder(sc.clone()).flights(300).seed(4).build().unwrap();
+    let direct = MonteCarlo::builder(sc.clone().with_gust(uniform))
+        .flights(300)
+        .seed(4)
+        .build()
+        .unwrap();
+    assert_eq!(direct.run_summary().unwrap(), spec.run_summary().unwrap());
+    // a user model: an updraft carries the panels farther than none, on any thread count
+    let calm = MonteCarlo::builder(sc.clone().with_gust(StartUpdraft(0.0)))
+        .flights(64)
+        .build()
+        .unwrap();
+    let lifted = |threads| {
+        MonteCarlo::builder(sc.clone().with_gust(StartUpdraft(0.3)))
+            .flights(64)
+            .threads(threads)
+            .build()
+            .unwrap()
+            .run_summary()
+            .unwrap()
+    };
+    let (a, b) = (lifted(1), lifted(2));
+    assert_eq!(a, b);
+    assert!(a.totals().landing_x.mean > calm.run_summary().unwrap().totals().landing_x.mean + 1.0);
+    // and its parameters are validated like the others'
+    assert!(MonteCarlo::builder(sc.with_gust(windborne::gust::NoGust))
+        .build()
+        .is_ok());
 }

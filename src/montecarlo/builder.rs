@@ -3,6 +3,7 @@
 use super::{MonteCarlo, DEFAULT_CHUNK_SIZE};
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::error::{Error, Result};
+use crate::gust::{GustSpec, ParallelGust};
 use crate::scenario::Scenario;
 use crate::wind_speed::{FromDistribution, WindSpeedSampler, WindSpeedSpec};
 use std::sync::Arc;
@@ -69,20 +70,20 @@ pub(crate) enum LaneWidth {
 
 /// Builder for [`MonteCarlo`].
 #[must_use = "a builder does nothing until `build` is called"]
-pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec> {
-    inner: MonteCarlo<C, W>,
+pub struct MonteCarloBuilder<C = AnalyticPlate, W = WindSpeedSpec, G = GustSpec> {
+    inner: MonteCarlo<C, W, G>,
 }
 
-impl<C, W> std::fmt::Debug for MonteCarloBuilder<C, W> {
+impl<C, W, G> std::fmt::Debug for MonteCarloBuilder<C, W, G> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_tuple("MonteCarloBuilder").field(&self.inner).finish()
     }
 }
 
-impl MonteCarlo {
+impl<G: ParallelGust> MonteCarlo<AnalyticPlate, WindSpeedSpec, G> {
     /// A run of `scenario` with its suggested flight count, seed 0, analytic coefficients and
     /// the scenario's wind-speed distribution.
-    pub fn builder(scenario: Scenario) -> MonteCarloBuilder {
+    pub fn builder(scenario: Scenario<G>) -> MonteCarloBuilder<AnalyticPlate, WindSpeedSpec, G> {
         MonteCarloBuilder {
             inner: MonteCarlo {
                 flights: scenario.flights as u64,
@@ -100,7 +101,7 @@ impl MonteCarlo {
     }
 }
 
-impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
+impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarloBuilder<C, W, G> {
     /// Number of flights (≥ 1).
     pub fn flights(mut self, n: u64) -> Self {
         self.inner.flights = n;
@@ -138,19 +139,19 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
         self
     }
     /// Coefficient model shared by all flights.
-    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W> {
+    pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> MonteCarloBuilder<C2, W, G> {
         MonteCarloBuilder {
             inner: self.inner.map_parts(|_, w| (coefficients, w)),
         }
     }
     /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
-    pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2> {
+    pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2, G> {
         MonteCarloBuilder {
             inner: self.inner.map_parts(|c, _| (c, sampler)),
         }
     }
     /// V_H from any `rand` distribution of f64.
-    pub fn wind_speed_distribution<D>(self, d: D) -> MonteCarloBuilder<C, FromDistribution<D>>
+    pub fn wind_speed_distribution<D>(self, d: D) -> MonteCarloBuilder<C, FromDistribution<D>, G>
     where
         D: rand::distr::Distribution<f64> + Send + Sync,
     {
@@ -163,7 +164,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarloBuilder<C, W> {
     /// [`Error::InvalidParameter`] naming `flights`, `chunk_size` or `threads` when 0, or the
     /// scenario's or the wind-speed sampler's bad input; `Lanes::Four` on a CPU without
     /// AVX2; any error of building the scenario's [`Simulation`](crate::simulation::Simulation).
-    pub fn build(self) -> Result<MonteCarlo<C, W>> {
+    pub fn build(self) -> Result<MonteCarlo<C, W, G>> {
         let mut m = self.inner;
         m.width = m.lanes.resolve()?;
         if m.flights == 0 {

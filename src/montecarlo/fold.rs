@@ -4,7 +4,7 @@
 use super::{ChunkSummary, MonteCarlo, Summarised, Summary, BATCH, TASK, WINDOW};
 use crate::aero::CoefficientModel;
 use crate::error::{Error, Result};
-use crate::gust::GustSpec;
+use crate::gust::ParallelGust;
 use crate::simulation::Simulation;
 use crate::wind_speed::WindSpeedSampler;
 use std::collections::VecDeque;
@@ -12,7 +12,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Condvar, Mutex};
 
-impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
+impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
     /// Flies `range` in tasks of consecutive flights with `fly`, on every thread of the pool
     /// (or on the calling thread alone), each thread on its own `N` clones of `proto`.
     ///
@@ -24,10 +24,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// so results do not depend on the schedule.
     pub(super) fn stream<const N: usize, T: Send + Summarised, K: FnMut(&mut Vec<T>) + Send>(
         &self,
-        proto: &Simulation<GustSpec, &C>,
+        proto: &Simulation<G, &C>,
         range: Range<u64>,
-        fold: &Mutex<Fold<'_, '_, C, W, T, K>>,
-        fly: &(impl Fn(&mut [Simulation<GustSpec, &C>; N], Range<u64>, &mut Vec<T>) -> Result<()> + Sync),
+        fold: &Mutex<Fold<'_, '_, C, W, G, T, K>>,
+        fly: &(impl Fn(&mut [Simulation<G, &C>; N], Range<u64>, &mut Vec<T>) -> Result<()> + Sync),
     ) {
         let workers = self.workers();
         // one thread: long tasks (a lane that empties refills from the same task)
@@ -39,7 +39,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         let work = || {
             // a panicking thread wakes the others, which then stop (the pool re-raises it)
             let _guard = WakeOnPanic(&abort, &room, fold);
-            let mut sims: [Simulation<GustSpec, &C>; N] = std::array::from_fn(|_| proto.clone());
+            let mut sims: [Simulation<G, &C>; N] = std::array::from_fn(|_| proto.clone());
             loop {
                 let k = next.fetch_add(1, Ordering::Relaxed);
                 if k >= tasks {
@@ -88,8 +88,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
 
 /// The in-order fold of [`MonteCarlo::stream`]: tasks arrive in any order and are folded
 /// into the summary, handed to `consume` and counted for progress in index order.
-pub(super) struct Fold<'m, 's, C, W, T, K> {
-    mc: &'m MonteCarlo<C, W>,
+pub(super) struct Fold<'m, 's, C, W, G, T, K> {
+    mc: &'m MonteCarlo<C, W, G>,
     total: u64,
     summary: &'s mut Summary,
     consume: K,
@@ -106,8 +106,8 @@ pub(super) struct Fold<'m, 's, C, W, T, K> {
     error: Option<Error>,
 }
 
-impl<'m, 's, C, W, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, T, K> {
-    pub(super) fn new(mc: &'m MonteCarlo<C, W>, range: Range<u64>, summary: &'s mut Summary, consume: K) -> Self {
+impl<'m, 's, C, W, G, T: Summarised, K: FnMut(&mut Vec<T>)> Fold<'m, 's, C, W, G, T, K> {
+    pub(super) fn new(mc: &'m MonteCarlo<C, W, G>, range: Range<u64>, summary: &'s mut Summary, consume: K) -> Self {
         Self {
             mc,
             total: range.end - range.start,

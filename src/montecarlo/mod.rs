@@ -33,7 +33,7 @@ pub use summary::{ChunkSummary, QuantityMoments, QuantityStats, Summary, Summary
 
 use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::error::{Error, Result};
-use crate::gust::GustSpec;
+use crate::gust::{GustSpec, ParallelGust};
 use crate::impact::Contact;
 #[cfg(target_arch = "x86_64")]
 use crate::lanes::{Avx2, F4};
@@ -83,8 +83,8 @@ pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
 /// println!("X_avg = {:.1} m over {} ground landings", all.landing_x.mean, all.tally.ground_landings());
 /// # Ok::<(), windborne::Error>(())
 /// ```
-pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
-    scenario: Scenario,
+pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec, G = GustSpec> {
+    scenario: Scenario<G>,
     flights: u64,
     seed: u64,
     coefficients: C,
@@ -97,7 +97,7 @@ pub struct MonteCarlo<C = AnalyticPlate, W = WindSpeedSpec> {
     progress: Option<ProgressFn>,
 }
 
-impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
+impl<C, W, G> std::fmt::Debug for MonteCarlo<C, W, G> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("MonteCarlo")
             .field("scenario", &self.scenario.name)
@@ -110,9 +110,9 @@ impl<C, W> std::fmt::Debug for MonteCarlo<C, W> {
     }
 }
 
-impl<C, W> MonteCarlo<C, W> {
+impl<C, W, G> MonteCarlo<C, W, G> {
     /// The same configuration with the coefficient model and V_H sampler replaced by `f`.
-    fn map_parts<C2, W2>(self, f: impl FnOnce(C, W) -> (C2, W2)) -> MonteCarlo<C2, W2> {
+    fn map_parts<C2, W2>(self, f: impl FnOnce(C, W) -> (C2, W2)) -> MonteCarlo<C2, W2, G> {
         let (coefficients, wind_speed) = f(self.coefficients, self.wind_speed);
         MonteCarlo {
             scenario: self.scenario,
@@ -182,9 +182,9 @@ impl<X> Summarised for Record<X> {
     }
 }
 
-impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
+impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
     /// The scenario (with any builder overrides applied).
-    pub fn scenario(&self) -> &Scenario {
+    pub fn scenario(&self) -> &Scenario<G> {
         &self.scenario
     }
     /// Number of flights.
@@ -196,7 +196,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         self.seed
     }
 
-    fn simulation(&self) -> Result<Simulation<GustSpec, &C>> {
+    fn simulation(&self) -> Result<Simulation<G, &C>> {
         self.scenario.simulation(&self.coefficients)
     }
 
@@ -208,7 +208,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     /// kind for it): it ends the run.
     fn begin(
         &self,
-        sim: &mut Simulation<GustSpec, &C>,
+        sim: &mut Simulation<G, &C>,
         index: u64,
     ) -> std::result::Result<f64, std::result::Result<(FailureKind, f64), Error>> {
         let mut rng = flight_rng(self.seed, index);
@@ -236,10 +236,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     #[inline(always)]
     fn fly_range<L: Pack<N> + FlightLane, const N: usize, T, M: MeanWindOf>(
         &self,
-        sims: &mut [Simulation<GustSpec, &C>; N],
+        sims: &mut [Simulation<G, &C>; N],
         range: Range<u64>,
         out: &mut Vec<T>,
-        make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+        make: &impl Fn(&Simulation<G, &C>, u64, Flown) -> T,
     ) -> Result<()> {
         let start = range.start;
         let mut slots: Vec<Option<T>> = (start..range.end).map(|_| None).collect();
@@ -289,7 +289,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     }
 
     /// The full outcome of a flight that ended at `c`, with its [`Landing`] record.
-    fn outcome(&self, sim: &Simulation<GustSpec, &C>, index: u64, landing: &Landing, c: Contact) -> FlightOutcome {
+    fn outcome(&self, sim: &Simulation<G, &C>, index: u64, landing: &Landing, c: Contact) -> FlightOutcome {
         let (_, momentum, kinetic_energy) = c.severity(sim.model().plate());
         FlightOutcome {
             index,
@@ -317,7 +317,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         &self,
         range: Range<u64>,
         summary: &mut Summary,
-        make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
+        make: impl Fn(&Simulation<G, &C>, u64, Flown) -> T + Sync,
         consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
         // the kind of field is chosen once per run: each lane loop holds one copy of the step
@@ -335,7 +335,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
         &self,
         range: Range<u64>,
         summary: &mut Summary,
-        make: impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T + Sync,
+        make: impl Fn(&Simulation<G, &C>, u64, Flown) -> T + Sync,
         consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
         self.check_range(&range)?;
@@ -362,24 +362,24 @@ impl<C: CoefficientModel, W: WindSpeedSampler> MonteCarlo<C, W> {
     fn fly_range_avx2<T, M: MeanWindOf>(
         &self,
         _avx2: Avx2,
-        sims: &mut [Simulation<GustSpec, &C>; 4],
+        sims: &mut [Simulation<G, &C>; 4],
         range: Range<u64>,
         out: &mut Vec<T>,
-        make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+        make: &impl Fn(&Simulation<G, &C>, u64, Flown) -> T,
     ) -> Result<()> {
         /// The same, compiled with AVX2.
         #[target_feature(enable = "avx2")]
-        fn compiled<C: CoefficientModel, W: WindSpeedSampler, T, M: MeanWindOf>(
-            mc: &MonteCarlo<C, W>,
-            sims: &mut [Simulation<GustSpec, &C>; 4],
+        fn compiled<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust, T, M: MeanWindOf>(
+            mc: &MonteCarlo<C, W, G>,
+            sims: &mut [Simulation<G, &C>; 4],
             range: Range<u64>,
             out: &mut Vec<T>,
-            make: &impl Fn(&Simulation<GustSpec, &C>, u64, Flown) -> T,
+            make: &impl Fn(&Simulation<G, &C>, u64, Flown) -> T,
         ) -> Result<()> {
             mc.fly_range::<F4, 4, T, M>(sims, range, out, make)
         }
         // SAFETY: an `Avx2` proof exists only on a CPU with AVX2 (`Avx2::detect`).
-        unsafe { compiled::<C, W, T, M>(self, sims, range, out, make) }
+        unsafe { compiled::<C, W, G, T, M>(self, sims, range, out, make) }
     }
 
     /// Threads that fly: the pool's (inside [`in_pool`](Self::in_pool)), or 1.

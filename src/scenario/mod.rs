@@ -32,7 +32,7 @@ use glam::{DQuat, DVec3};
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub struct Scenario {
+pub struct Scenario<G = GustSpec> {
     /// Free-form label used in reports.
     pub name: String,
     /// The plate.
@@ -50,8 +50,9 @@ pub struct Scenario {
     /// extension beyond the paper; default none).
     #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
     pub surface_pressure: Option<SurfacePressureLoad>,
-    /// Gust model.
-    pub gust: GustSpec,
+    /// Gust model ([`GustSpec`], the serialisable choice, by default; any
+    /// [`ParallelGust`](crate::gust::ParallelGust) for Monte Carlo).
+    pub gust: G,
     /// Air and gravity.
     pub environment: Environment,
     /// Model switches.
@@ -74,7 +75,7 @@ pub struct Scenario {
     pub flights: usize,
 }
 
-impl Default for Scenario {
+impl Default for Scenario<GustSpec> {
     /// Roof panel 10 m up at 40 m/s, no gusts, h = 0.05 s, planes at 20 and 30 m, 1000 flights.
     fn default() -> Self {
         Self {
@@ -99,7 +100,30 @@ impl Default for Scenario {
     }
 }
 
-impl Scenario {
+impl<G: GustModel + Clone> Scenario<G> {
+    /// The same scenario with another gust model.
+    pub fn with_gust<G2: GustModel + Clone>(self, gust: G2) -> Scenario<G2> {
+        Scenario {
+            name: self.name,
+            plate: self.plate,
+            initial_state: self.initial_state,
+            wind_speed: self.wind_speed,
+            flight_wind_ratio: self.flight_wind_ratio,
+            wind_field: self.wind_field,
+            surface_pressure: self.surface_pressure,
+            gust,
+            environment: self.environment,
+            aero: self.aero,
+            time_step: self.time_step,
+            ground_height: self.ground_height,
+            time_limit: self.time_limit,
+            planes: self.planes,
+            buildings: self.buildings,
+            facades: self.facades,
+            flights: self.flights,
+        }
+    }
+
     /// Checks every part; the simulation builder checks the rest when a flight is built.
     ///
     /// # Errors
@@ -141,7 +165,7 @@ impl Scenario {
     /// assert!((x - 78.2).abs() < 1.0, "{x}");
     /// # Ok::<(), windborne::Error>(())
     /// ```
-    pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<GustSpec, C>> {
+    pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<G, C>> {
         Simulation::builder()
             .plate(self.plate)
             .initial_state(self.initial_state)

@@ -2,11 +2,11 @@
 
 use crate::aero::CoefficientModel;
 use crate::error::Result;
-use crate::gust::NoGust;
+use crate::gust::{GustModel, NoGust};
 use crate::impact::Impact;
 use crate::scenario::Scenario;
-use crate::simulation::Simulation;
 use crate::stats::{relative_error, srss};
+use crate::wind::MeanWind;
 
 /// Relative errors (Eq. 21 with the scale floor of docs/MODEL.md §8) of one flight against the
 /// reference flight, and their SRSS (Eq. 22).
@@ -66,35 +66,34 @@ pub struct TimeStepRow {
     pub errors: FlightErrors,
 }
 
-/// Deterministic flights of `scenario` (no gusts, V_H = `wind_speed`) at each of `steps`
-/// against the flight at `reference_step` (the paper: 0.005 … 0.1 s against 0.003 s).
+/// Deterministic flights of `scenario` (its gust model replaced by none, V_H = `wind_speed`) at
+/// each of `steps` against the flight at `reference_step` (the paper: 0.005 … 0.1 s against
+/// 0.003 s). Everything else is the scenario's own: plate, start, air, field, targets, limits.
 ///
 /// # Errors
 /// Any error of building or flying the flights
 /// ([`SimulationBuilder::build`](crate::simulation::SimulationBuilder::build),
 /// [`Simulation::run_to_impact`](crate::simulation::Simulation::run_to_impact)).
-pub fn time_step_study<C: CoefficientModel>(
-    scenario: &Scenario,
+pub fn time_step_study<C: CoefficientModel, G: GustModel + Clone>(
+    scenario: &Scenario<G>,
     coefficients: &C,
     wind_speed: f64,
     steps: &[f64],
     reference_step: f64,
 ) -> Result<Vec<TimeStepRow>> {
+    let calm = scenario.clone().with_gust(NoGust);
     let fly = |h: f64| -> Result<Impact> {
-        Simulation::builder()
-            .plate(scenario.plate)
-            .initial_state(scenario.initial_state)
-            .wind_speed(wind_speed)
-            .flight_wind_ratio(scenario.flight_wind_ratio)
-            .gust(NoGust)
-            .coefficients(coefficients)
-            .environment(scenario.environment)
-            .aero_options(scenario.aero)
-            .time_step(h)
-            .ground_height(scenario.ground_height)
-            .time_limit(scenario.time_limit)
-            .build()?
-            .run_to_impact()
+        let mut sim = Scenario {
+            time_step: h,
+            ..calm.clone()
+        }
+        .simulation(coefficients)?;
+        let wind = MeanWind {
+            reference_speed: wind_speed,
+            flight_wind_ratio: scenario.flight_wind_ratio,
+        };
+        sim.restart(scenario.initial_state, wind, crate::rng::flight_rng(0, 0))?;
+        sim.run_to_impact()
     };
     let reference = fly(reference_step)?;
     steps
