@@ -188,8 +188,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarloBuilde
                 reason: "must be >= 1",
             });
         }
-        // the engine's own count replaces the scenario's suggestion, so that is not checked
-        m.scenario.validate_flight_parts()?;
+        // the engine's own count replaces the scenario's suggestion, so that is not checked;
+        // the flight's settings are checked (once) by building the prototype flight
         m.wind_speed.validate()?;
         m.simulation()?;
         Ok(m)

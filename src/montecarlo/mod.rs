@@ -197,7 +197,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
     }
 
     fn simulation(&self) -> Result<Simulation<G, &C>> {
-        self.scenario.simulation(&self.coefficients)
+        self.scenario.prototype(&self.coefficients)
     }
 
     /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight

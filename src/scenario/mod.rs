@@ -16,17 +16,25 @@ pub use kordi::{
 /// Re-exported from [`crate::geometry`], its home (kept here for existing callers).
 pub use crate::geometry::rotate_y;
 
-use crate::aero::CoefficientModel;
 use crate::environment::{AeroOptions, Environment};
-use crate::error::{non_negative, positive, Error, Result};
+use crate::error::{finite, non_negative, positive, Error, Result};
 use crate::gust::{GustModel, GustSpec};
 use crate::plate::Plate;
-use crate::simulation::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP};
 use crate::state::RigidState;
 use crate::targets::{Building, Facade};
 use crate::wind::{SurfacePressureLoad, WindField, WindFieldSpec};
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use glam::{DQuat, DVec3};
+
+/// Default RK4 step, s (the paper's choice).
+pub const DEFAULT_TIME_STEP: f64 = 0.05;
+/// Default simulated-time limit, s.
+pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
+/// Largest number of steps a flight may take, `time_limit / time_step` (10⁸): the builder
+/// refuses a smaller step or a longer limit, so that no input can hang a flight (at
+/// 0.1–0.2 µs per step, 10⁸ steps are 10–20 s of one core). The paper's flights take about
+/// 40 steps at h = 0.05 s; a 1 µs step over the default 60 s is 6·10⁷.
+pub const MAX_STEPS: u64 = 100_000_000;
 
 /// A serialisable description of a family of flights.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,6 +138,8 @@ impl<G: GustModel + Clone> Scenario<G> {
     /// [`Error::InvalidParameter`] naming the first bad part (wind-speed distribution, gust
     /// model, flight-wind ratio, time step, wind field, surface-pressure load, `flights` = 0).
     pub fn validate(&self) -> Result<()> {
+        self.wind_speed.validate()?;
+        non_negative("wind.flight_wind_ratio", self.flight_wind_ratio)?;
         self.validate_flight_parts()?;
         if self.flights == 0 {
             return Err(Error::InvalidParameter {
@@ -141,59 +151,35 @@ impl<G: GustModel + Clone> Scenario<G> {
         Ok(())
     }
 
-    /// A simulation of one flight of this scenario with the coefficient model `coefficients`:
-    /// its plate, start, flight-wind ratio, gusts, air, model switches, step, ground, time
-    /// limit, planes and targets. The wind speed is the builder's default (0) until
-    /// [`Simulation::restart`] gives the flight its V_H (the Monte Carlo engine draws it from
-    /// [`wind_speed`](Self::wind_speed)).
-    ///
-    /// # Errors
-    /// Those of [`SimulationBuilder::build`](crate::simulation::SimulationBuilder::build).
-    ///
-    /// # Examples
-    /// ```
-    /// use windborne::aero::AnalyticPlate;
-    /// use windborne::prelude::*;
-    /// use windborne::scenario::kordi_scenario_deg;
-    ///
-    /// // one deterministic flight of the 0° preset, at the Table 1 mean speed and no gusts
-    /// let mut sc = kordi_scenario_deg(0.0)?;
-    /// sc.gust = GustSpec::None;
-    /// let mut sim = sc.simulation(AnalyticPlate::default())?;
-    /// sim.restart(sc.initial_state, MeanWind::new(56.0), windborne::rng::flight_rng(0, 0))?;
-    /// let x = sim.run_to_impact()?.position().x;
-    /// assert!((x - 78.2).abs() < 1.0, "{x}");
-    /// # Ok::<(), windborne::Error>(())
-    /// ```
-    pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<G, C>> {
-        Simulation::builder()
-            .plate(self.plate)
-            .initial_state(self.initial_state)
-            .flight_wind_ratio(self.flight_wind_ratio)
-            .wind_field(self.wind_field.clone())
-            .surface_pressure(self.surface_pressure.clone())
-            .gust(self.gust.clone())
-            .coefficients(coefficients)
-            .environment(self.environment)
-            .aero_options(self.aero)
-            .time_step(self.time_step)
-            .ground_height(self.ground_height)
-            .time_limit(self.time_limit)
-            .record_planes(&self.planes)
-            .buildings(&self.buildings)
-            .facades(&self.facades)
-            .build()
-    }
-
-    /// Everything but the suggested flight count (which a Monte Carlo builder may override).
+    /// The checks of one flight's settings, the one place they are made (by
+    /// [`SimulationBuilder::build`], and so by every flight): air and model switches, gust
+    /// model, wind field, surface-pressure load, time step and limit (and their step count,
+    /// at most [`MAX_STEPS`](crate::simulation::MAX_STEPS)), ground, planes. Not the V_H
+    /// distribution (a population's, checked by [`validate`](Self::validate) and the Monte
+    /// Carlo builder; a single flight takes any V_H ≥ 0), nor the start state and V_H, which
+    /// each (re)start checks.
     pub(crate) fn validate_flight_parts(&self) -> Result<()> {
-        self.wind_speed.validate()?;
+        self.environment.validate()?;
+        self.aero.validate()?;
         self.gust.validate()?;
-        non_negative("scenario.flight_wind_ratio", self.flight_wind_ratio)?;
-        positive("scenario.time_step", self.time_step)?;
         self.wind_field.validate()?;
         if let Some(p) = &self.surface_pressure {
             p.validate()?;
+        }
+        positive("time_step", self.time_step)?;
+        positive("time_limit", self.time_limit)?;
+        // no input may hang a flight: at about 0.1–0.2 µs per step, MAX_STEPS is a minute
+        // of one core at most
+        if self.time_limit / self.time_step > MAX_STEPS as f64 {
+            return Err(Error::InvalidParameter {
+                name: "time_step",
+                value: self.time_step,
+                reason: "time_limit / time_step exceeds MAX_STEPS (1e8 steps per flight)",
+            });
+        }
+        finite("ground_height", self.ground_height)?;
+        for &x in &self.planes {
+            finite("record_planes", x)?;
         }
         Ok(())
     }

@@ -1,97 +1,153 @@
 //! [`SimulationBuilder`]: the inputs of one flight, validated by `build`.
 
 use super::events::{FacadeLog, Ground, Planes};
-use super::{Simulation, DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS};
+use super::Simulation;
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::FlightModel;
 use crate::environment::{AeroOptions, Environment};
-use crate::error::{finite, positive, Error, Result};
+use crate::error::{Error, Result};
 use crate::gust::{GustModel, NoGust};
 use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
+use crate::scenario::Scenario;
 use crate::state::RigidState;
 use crate::targets::{Building, Facade};
-use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
+use crate::wind::{MeanWind, SurfacePressureLoad, WindFieldSpec};
+use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use std::sync::Arc;
 
-/// Builder for a [`Simulation`]. Obtain with [`Simulation::builder`]; every setter is
-/// optional except [`initial_state`](Self::initial_state); [`build`](Self::build) validates.
+/// Builder for a [`Simulation`]: a thin builder over a [`Scenario`], which holds every setting
+/// (each has one home), plus the coefficient model and the flight's RNG. Obtain with
+/// [`Simulation::builder`] (the defaults below) or [`SimulationBuilder::from_scenario`]; every
+/// setter is optional except [`initial_state`](Self::initial_state) for the former;
+/// [`build`](Self::build) validates, once.
+///
+/// The flight's V_H is the scenario's [`wind_speed`](Scenario::wind_speed): the fixed value
+/// of [`wind_speed`](Self::wind_speed) (default 0: still air), or a draw from a distribution
+/// with the flight's RNG, as the Monte Carlo engine draws it.
 #[derive(Debug, Clone)]
 #[must_use = "a builder does nothing until `build` is called"]
 pub struct SimulationBuilder<G = NoGust, C = AnalyticPlate> {
-    settings: Settings,
-    gust: G,
-    coefficients: C,
-}
-
-/// The builder's inputs that do not depend on its type parameters.
-#[derive(Debug, Clone)]
-struct Settings {
-    plate: Plate,
-    initial: Option<RigidState>,
-    wind: MeanWind,
-    environment: Environment,
-    aero: AeroOptions,
-    time_step: f64,
-    ground_height: f64,
-    time_limit: f64,
-    planes: Vec<f64>,
-    buildings: Vec<Building>,
-    facades: Vec<Facade>,
+    scenario: Scenario<G>,
+    has_initial: bool,
     rng: FlightRng,
-    field: WindFieldSpec,
-    pressure: Option<Arc<SurfacePressureLoad>>,
+    coefficients: C,
 }
 
 impl Default for SimulationBuilder {
     fn default() -> Self {
         Self {
-            settings: Settings {
-                plate: Plate::roof_sheathing(),
-                initial: None,
-                wind: MeanWind::new(0.0),
-                environment: Environment::default(),
-                aero: AeroOptions::default(),
-                time_step: DEFAULT_TIME_STEP,
-                ground_height: 0.0,
-                time_limit: DEFAULT_TIME_LIMIT,
+            scenario: Scenario {
+                name: "simulation".into(),
+                wind_speed: WindSpeedSpec::Fixed(0.0),
                 planes: Vec::new(),
-                buildings: Vec::new(),
-                facades: Vec::new(),
-                rng: flight_rng(0, 0),
-                field: WindFieldSpec::Uniform,
-                pressure: None,
-            },
-            gust: NoGust,
+                ..Scenario::default()
+            }
+            .with_gust(NoGust),
+            has_initial: false,
+            rng: flight_rng(0, 0),
             coefficients: AnalyticPlate::default(),
         }
     }
 }
 
-impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
+/// The flights of a scenario (here, beside the builder they use, so that `scenario` stays
+/// below `simulation` in the module order).
+impl<G: GustModel + Clone> Scenario<G> {
+    /// A simulation of one flight of this scenario with the coefficient model `coefficients`:
+    /// [`flight`](Self::flight)`(coefficients, 0, 0)`, flight 0 of seed 0 (its V_H the fixed
+    /// value or a draw from the distribution). [`Simulation::restart`] flies it again in another
+    /// wind.
+    ///
+    /// # Errors
+    /// Those of [`SimulationBuilder::build`](crate::simulation::SimulationBuilder::build).
+    ///
+    /// # Examples
+    /// ```
+    /// use windborne::aero::AnalyticPlate;
+    /// use windborne::prelude::*;
+    /// use windborne::scenario::kordi_scenario_deg;
+    ///
+    /// // one deterministic flight of the 0° preset, at the Table 1 mean speed and no gusts
+    /// let mut sc = kordi_scenario_deg(0.0)?;
+    /// sc.gust = GustSpec::None;
+    /// let mut sim = sc.simulation(AnalyticPlate::default())?;
+    /// sim.restart(sc.initial_state, MeanWind::new(56.0), windborne::rng::flight_rng(0, 0))?;
+    /// let x = sim.run_to_impact()?.position().x;
+    /// assert!((x - 78.2).abs() < 1.0, "{x}");
+    /// # Ok::<(), windborne::Error>(())
+    /// ```
+    pub fn simulation<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<G, C>> {
+        SimulationBuilder::from_scenario(self.clone())
+            .coefficients(coefficients)
+            .build()
+    }
+
+    /// Flight `index` of the Monte Carlo run of this scenario with master seed `seed`, to fly
+    /// alone: its V_H and gusts drawn from [`flight_rng`](crate::rng::flight_rng)`(seed, index)`
+    /// as the engine draws them, so that it lands, bit for bit, where that run's flight
+    /// `index` lands.
+    ///
+    /// # Errors
+    /// Those of [`SimulationBuilder::build`], including
+    /// [`Error::TimeStepTooLarge`] for this flight's V_H.
+    pub fn flight<C: CoefficientModel>(&self, coefficients: C, seed: u64, index: u64) -> Result<Simulation<G, C>> {
+        SimulationBuilder::from_scenario(self.clone())
+            .coefficients(coefficients)
+            .rng(crate::rng::flight_rng(seed, index))
+            .build()
+    }
+
+    /// The Monte Carlo engine's prototype flight: V_H = 0 (each flight's V_H is drawn when it
+    /// is restarted), so that building it checks everything but the per-flight time-step limit.
+    pub(crate) fn prototype<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<G, C>> {
+        Scenario {
+            wind_speed: WindSpeedSpec::Fixed(0.0),
+            ..self.clone()
+        }
+        .simulation(coefficients)
+    }
+}
+
+impl<G: GustModel + Clone> SimulationBuilder<G, AnalyticPlate> {
+    /// A builder of one flight of `scenario` (its start state included), with analytic
+    /// coefficients and the RNG [`flight_rng`]`(0, 0)` (flight 0 of seed 0).
+    pub fn from_scenario(scenario: Scenario<G>) -> Self {
+        Self {
+            scenario,
+            has_initial: true,
+            rng: flight_rng(0, 0),
+            coefficients: AnalyticPlate::default(),
+        }
+    }
+}
+
+impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     /// The plate (default [`Plate::roof_sheathing`]).
     pub fn plate(mut self, plate: Plate) -> Self {
-        self.settings.plate = plate;
+        self.scenario.plate = plate;
         self
     }
     /// Initial state (required). Must be finite and above the ground.
     pub fn initial_state(mut self, state: RigidState) -> Self {
-        self.settings.initial = Some(state);
+        self.scenario.initial_state = state;
+        self.has_initial = true;
         self
     }
     /// V_H, the reference wind speed, m/s (default 0: still air). The mean wind is r V_H.
     pub fn wind_speed(mut self, v_h: f64) -> Self {
-        self.settings.wind.reference_speed = v_h;
+        self.scenario.wind_speed = WindSpeedSpec::Fixed(v_h);
         self
     }
     /// Flight-wind ratio r = U_x / V_H (default 1).
     pub fn flight_wind_ratio(mut self, r: f64) -> Self {
-        self.settings.wind.flight_wind_ratio = r;
+        self.scenario.flight_wind_ratio = r;
         self
     }
     /// Mean wind (V_H and r together).
     pub fn mean_wind(mut self, wind: MeanWind) -> Self {
-        self.settings.wind = wind;
+        self.scenario.wind_speed = WindSpeedSpec::Fixed(wind.reference_speed);
+        self.scenario.flight_wind_ratio = wind.flight_wind_ratio;
         self
     }
     /// The mean wind field's shape (default [`WindFieldSpec::Uniform`], the paper's wind):
@@ -100,82 +156,89 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     /// [`BuildingWake`](crate::wind::BuildingWake), a [`GriddedField`](crate::wind::GriddedField)
     /// or an `Arc<dyn WindField>`.
     pub fn wind_field(mut self, field: impl Into<WindFieldSpec>) -> Self {
-        self.settings.field = field.into();
+        self.scenario.wind_field = field.into();
         self
     }
     /// The roof's surface-pressure load near a building ([`SurfacePressureLoad`], a model
     /// extension; default none). A flight with it is stepped one at a time, also in the
     /// Monte Carlo engine's lanes.
     pub fn surface_pressure(mut self, load: Option<SurfacePressureLoad>) -> Self {
-        self.settings.pressure = load.map(Arc::new);
+        self.scenario.surface_pressure = load;
         self
     }
     /// Gust model (default [`NoGust`]).
-    pub fn gust<G2: GustModel>(self, gust: G2) -> SimulationBuilder<G2, C> {
+    pub fn gust<G2: GustModel + Clone>(self, gust: G2) -> SimulationBuilder<G2, C> {
         SimulationBuilder {
-            settings: self.settings,
-            gust,
+            scenario: self.scenario.with_gust(gust),
+            has_initial: self.has_initial,
+            rng: self.rng,
             coefficients: self.coefficients,
         }
     }
     /// Coefficient model (default [`AnalyticPlate`]).
     pub fn coefficients<C2: CoefficientModel>(self, coefficients: C2) -> SimulationBuilder<G, C2> {
         SimulationBuilder {
-            settings: self.settings,
-            gust: self.gust,
+            scenario: self.scenario,
+            has_initial: self.has_initial,
+            rng: self.rng,
             coefficients,
         }
     }
+
+    /// The scenario the builder holds (every setting but the coefficient model and the RNG).
+    pub fn scenario(&self) -> &Scenario<G> {
+        &self.scenario
+    }
     /// Air density and gravity (default [`Environment::default`]).
     pub fn environment(mut self, environment: Environment) -> Self {
-        self.settings.environment = environment;
+        self.scenario.environment = environment;
         self
     }
     /// Aerodynamic model switches (default: all on).
     pub fn aero_options(mut self, aero: AeroOptions) -> Self {
-        self.settings.aero = aero;
+        self.scenario.aero = aero;
         self
     }
     /// RK4 step h, s (default 0.05).
     pub fn time_step(mut self, h: f64) -> Self {
-        self.settings.time_step = h;
+        self.scenario.time_step = h;
         self
     }
     /// Ground height y_g, m (default 0).
     pub fn ground_height(mut self, y_g: f64) -> Self {
-        self.settings.ground_height = y_g;
+        self.scenario.ground_height = y_g;
         self
     }
     /// Simulated-time limit t_max, s (default 60).
     pub fn time_limit(mut self, t_max: f64) -> Self {
-        self.settings.time_limit = t_max;
+        self.scenario.time_limit = t_max;
         self
     }
     /// Vertical recording planes x = X_k, m (default none; the paper uses 20 and 30).
     pub fn record_planes(mut self, planes: &[f64]) -> Self {
-        self.settings.planes = planes.to_vec();
+        self.scenario.planes = planes.to_vec();
         self
     }
     /// Solid building targets: the flight ends at the first contact of the centroid with any
     /// of them or with the ground (default none). The start must be outside all of them.
     pub fn buildings(mut self, buildings: &[Building]) -> Self {
-        self.settings.buildings = buildings.to_vec();
+        self.scenario.buildings = buildings.to_vec();
         self
     }
     /// Facades that record every pass of the centroid without ending the flight (default none).
     pub fn facades(mut self, facades: &[Facade]) -> Self {
-        self.settings.facades = facades.to_vec();
+        self.scenario.facades = facades.to_vec();
         self
     }
     /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
     /// models draw from it.
     pub fn seed(mut self, seed: u64) -> Self {
-        self.settings.rng = flight_rng(seed, 0);
+        self.rng = flight_rng(seed, 0);
         self
     }
     /// Uses this RNG for the flight.
     pub fn rng(mut self, rng: FlightRng) -> Self {
-        self.settings.rng = rng;
+        self.rng = rng;
         self
     }
 
@@ -205,54 +268,41 @@ impl<G: GustModel, C: CoefficientModel> SimulationBuilder<G, C> {
     /// ```
     pub fn build(self) -> Result<Simulation<G, C>> {
         let Self {
-            settings: st,
-            gust,
+            scenario: sc,
+            has_initial,
+            mut rng,
             coefficients,
         } = self;
-        let initial = st.initial.ok_or(Error::Missing { name: "initial_state" })?;
-        st.environment.validate()?;
-        st.aero.validate()?;
-        st.wind.validate()?;
-        st.field.validate()?;
-        if let Some(p) = &st.pressure {
-            p.validate()?;
+        if !has_initial {
+            return Err(Error::Missing { name: "initial_state" });
         }
-        gust.validate()?;
-        positive("time_step", st.time_step)?;
-        positive("time_limit", st.time_limit)?;
-        // no input may hang a flight: at about 0.1–0.2 µs per step, MAX_STEPS is a minute
-        // of one core at most
-        if st.time_limit / st.time_step > MAX_STEPS as f64 {
-            return Err(Error::InvalidParameter {
-                name: "time_step",
-                value: st.time_step,
-                reason: "time_limit / time_step exceeds MAX_STEPS (1e8 steps per flight)",
-            });
-        }
-        finite("ground_height", st.ground_height)?;
-        for &x in &st.planes {
-            finite("record_planes", x)?;
-        }
+        sc.validate_flight_parts()?;
+        // the flight's V_H: a fixed value draws nothing (as in the Monte Carlo engine)
+        let wind = MeanWind {
+            reference_speed: sc.wind_speed.sample_speed(&mut rng),
+            flight_wind_ratio: sc.flight_wind_ratio,
+        };
+        let initial = sc.initial_state;
         let mut sim = Simulation {
-            model: FlightModel::new(st.plate, st.environment, st.aero, coefficients),
-            gust,
-            wind: st.wind,
-            field: st.field,
-            pressure: st.pressure,
-            rng: st.rng,
-            h: st.time_step,
+            model: FlightModel::new(sc.plate, sc.environment, sc.aero, coefficients),
+            gust: sc.gust,
+            wind,
+            field: sc.wind_field,
+            pressure: sc.surface_pressure.map(Arc::new),
+            rng,
+            h: sc.time_step,
             ground: Ground {
-                height: st.ground_height,
+                height: sc.ground_height,
             },
-            t_max: st.time_limit,
-            planes: Planes::new(st.planes),
-            buildings: st.buildings,
-            facades: FacadeLog::new(st.facades),
+            t_max: sc.time_limit,
+            planes: Planes::new(sc.planes),
+            buildings: sc.buildings,
+            facades: FacadeLog::new(sc.facades),
             state: initial,
             step_index: 0,
             contact: None,
         };
-        sim.restart_with(initial, st.wind, None)?;
+        sim.restart_with(initial, wind, None)?;
         Ok(sim)
     }
 }

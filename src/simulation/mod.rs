@@ -17,10 +17,7 @@ use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
 use std::sync::Arc;
 
-/// Default RK4 step, s (the paper's choice).
-pub const DEFAULT_TIME_STEP: f64 = 0.05;
-/// Default simulated-time limit, s.
-pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
+pub use crate::scenario::{DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS};
 /// The largest time step the crate accepts, as a multiple of the plate's aerodynamic time
 /// scale τ_a = m/(ρ_a A U) (see [`max_time_step`]).
 pub const MAX_STEP_OVER_TAU: f64 = 1.0;
@@ -51,12 +48,6 @@ pub fn max_time_step(plate: &Plate, environment: &Environment, wind_speed: f64) 
     let speed = wind_speed.abs().max(terminal);
     (MAX_STEP_OVER_TAU * m / (rho * area * speed), speed)
 }
-
-/// Largest number of steps a flight may take, `time_limit / time_step` (10⁸): the builder
-/// refuses a smaller step or a longer limit, so that no input can hang a flight (at
-/// 0.1–0.2 µs per step, 10⁸ steps are 10–20 s of one core). The paper's flights take about
-/// 40 steps at h = 0.05 s; a 1 µs step over the default 60 s is 6·10⁷.
-pub const MAX_STEPS: u64 = 100_000_000;
 
 mod builder;
 mod events;
