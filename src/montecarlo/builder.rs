@@ -144,7 +144,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarloBuilde
             inner: self.inner.map_parts(|_, w| (coefficients, w)),
         }
     }
-    /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution).
+    /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution), in place
+    /// of the scenario's [`wind_speed`](Scenario::wind_speed), which is then not flown (and not
+    /// validated): [`MonteCarlo::wind_speed`] is the sampler flown.
     pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2, G> {
         MonteCarloBuilder {
             inner: self.inner.map_parts(|c, _| (c, sampler)),

@@ -183,9 +183,15 @@ impl<X> Summarised for Record<X> {
 }
 
 impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
-    /// The scenario (with any builder overrides applied).
+    /// The scenario flown. Its [`wind_speed`](Scenario::wind_speed) is the V_H distribution
+    /// flown unless [`wind_speed_sampler`](MonteCarloBuilder::wind_speed_sampler) replaced it;
+    /// [`wind_speed`](Self::wind_speed) is always the one flown.
     pub fn scenario(&self) -> &Scenario<G> {
         &self.scenario
+    }
+    /// The V_H sampler flown (the scenario's distribution unless the builder replaced it).
+    pub fn wind_speed(&self) -> &W {
+        &self.wind_speed
     }
     /// Number of flights.
     pub fn flights(&self) -> u64 {
