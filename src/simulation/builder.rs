@@ -84,7 +84,7 @@ impl<G: GustModel + Clone> Scenario<G> {
     }
 
     /// Flight `index` of the Monte Carlo run of this scenario with master seed `seed`, to fly
-    /// alone: its V_H and gusts drawn from [`flight_rng`](crate::rng::flight_rng)`(seed, index)`
+    /// alone: its V_H and gusts drawn from [`flight_rng`]`(seed, index)`
     /// as the engine draws them, so that it lands, bit for bit, where that run's flight
     /// `index` lands.
     ///
