@@ -458,16 +458,40 @@ fn any_gust_model_flies_in_monte_carlo() {
 fn a_scenario_flight_alone_lands_where_its_monte_carlo_flight_lands() {
     // Gumbel V_H and per-stage uniform gusts: the flight draws both from flight_rng(seed, i)
     let sc = windborne::scenario::kordi_scenario_deg(30.0).unwrap();
-    let run = MonteCarlo::builder(sc.clone()).flights(40).seed(9).build().unwrap().run().unwrap();
+    let run = MonteCarlo::builder(sc.clone())
+        .flights(40)
+        .seed(9)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
     assert!(run.outcomes.len() > 30);
     for o in run.outcomes.iter().step_by(7) {
         let mut sim = sc.flight(AnalyticPlate::default(), 9, o.index).unwrap();
         assert_eq!(sim.mean_wind().reference_speed.to_bits(), o.wind_speed.to_bits());
         let c = sim.run_to_contact().unwrap();
-        assert_eq!(c.position.to_array().map(f64::to_bits), o.landing.to_array().map(f64::to_bits), "flight {}", o.index);
-        assert_eq!(c.velocity.to_array().map(f64::to_bits), o.impact_velocity.to_array().map(f64::to_bits));
+        assert_eq!(
+            c.position.to_array().map(f64::to_bits),
+            o.landing.to_array().map(f64::to_bits),
+            "flight {}",
+            o.index
+        );
+        assert_eq!(
+            c.velocity.to_array().map(f64::to_bits),
+            o.impact_velocity.to_array().map(f64::to_bits)
+        );
     }
     // another index is another flight
-    let other = sc.flight(AnalyticPlate::default(), 9, 1).unwrap().mean_wind().reference_speed;
-    assert_ne!(other, sc.flight(AnalyticPlate::default(), 9, 0).unwrap().mean_wind().reference_speed);
+    let other = sc
+        .flight(AnalyticPlate::default(), 9, 1)
+        .unwrap()
+        .mean_wind()
+        .reference_speed;
+    assert_ne!(
+        other,
+        sc.flight(AnalyticPlate::default(), 9, 0)
+            .unwrap()
+            .mean_wind()
+            .reference_speed
+    );
 }

@@ -61,7 +61,7 @@ const TASK: u64 = 128;
 const WINDOW: u64 = BATCH / TASK;
 
 /// How a flight ended: (V_H, contact), or the failure with the sampled V_H.
-type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
+pub(crate) type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
 
 /// Progress callback: (flights done, flights total) of the current call.
 pub type ProgressFn = Arc<dyn Fn(u64, u64) + Send + Sync>;
@@ -452,6 +452,29 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                 extra: (),
             },
             |_| {},
+        )?;
+        Ok(summary)
+    }
+
+    /// The summary of the shard `range`, with `extra(sim, index, flown)` taken from each ended
+    /// flight (on its thread) and handed to `consume` in index order: the hook of the risk
+    /// module's streaming accumulators. `flown` is the flight's (V_H, contact), or its
+    /// failure with the sampled V_H.
+    pub(crate) fn run_records<X: Send>(
+        &self,
+        range: Range<u64>,
+        extra: impl Fn(&Simulation<G, &C>, u64, &Flown) -> X + Sync,
+        mut consume: impl FnMut(X) + Send,
+    ) -> Result<Summary> {
+        let mut summary = Summary::new(self.chunk_size);
+        self.drive(
+            range,
+            &mut summary,
+            |sim, i, flown| Record {
+                extra: extra(sim, i, &flown),
+                result: flown.map(|(v_h, c)| Landing::new(v_h, &c)).map_err(|(kind, _)| kind),
+            },
+            |buf| buf.drain(..).for_each(|r| consume(r.extra)),
         )?;
         Ok(summary)
     }

@@ -5,6 +5,10 @@
 //! Probabilities are per flight attempted: the denominator is every flight of the run,
 //! including failed ones (which hit nothing and are reported in the run's tally).
 
+mod streaming;
+
+pub use streaming::{RiskCounts, RiskLevels, TargetCounts};
+
 use crate::error::{Error, Result};
 use crate::impact::Surface;
 use crate::montecarlo::{FlightOutcome, MonteCarloRun};

@@ -1,0 +1,285 @@
+//! Risk outputs that stream: hit counts and exceedance counts per target, folded flight by
+//! flight as the run goes and merged across shards by adding counts, so that a risk run of
+//! 10⁸ flights stores no outcome vector.
+//!
+//! Exceedance curves are counts at levels fixed before the run ([`RiskLevels`]): for each
+//! target and level, the hits whose momentum (or energy) is above it. The counts are integers,
+//! so any split of the flights into shards merges to exactly the counts of one run, and the
+//! probabilities derived from them are those [`TargetHits`](super::TargetHits) gives from the
+//! stored outcomes at the same levels, bit for bit (tested).
+
+use super::{Exceedance, HitProbability, Target};
+use crate::aero::CoefficientModel;
+use crate::error::{Error, Result};
+use crate::gust::ParallelGust;
+use crate::impact::Surface;
+use crate::montecarlo::{MonteCarlo, Summary};
+use crate::targets::Face;
+use crate::wind_speed::WindSpeedSampler;
+use std::ops::Range;
+
+/// The levels of the exceedance curves, fixed before a streaming risk run.
+#[derive(Debug, Clone, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct RiskLevels {
+    /// Momentum levels, kg m/s (finite).
+    pub momentum: Vec<f64>,
+    /// Energy levels, J (finite).
+    pub energy: Vec<f64>,
+}
+
+impl RiskLevels {
+    /// Checks every level is finite.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `risk_levels.momentum` or `risk_levels.energy`.
+    pub fn validate(&self) -> Result<()> {
+        for (name, levels) in [
+            ("risk_levels.momentum", &self.momentum),
+            ("risk_levels.energy", &self.energy),
+        ] {
+            for &l in levels.iter() {
+                crate::error::finite(name, l)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The streamed counts of one target.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct TargetCounts {
+    /// The target.
+    pub target: Target,
+    /// Flights that hit it.
+    pub hits: u64,
+    /// Per momentum level of [`RiskLevels`]: hits with momentum above it.
+    pub momentum_above: Vec<u64>,
+    /// Per energy level: hits with energy above it.
+    pub energy_above: Vec<u64>,
+    /// Hits per face, in the order of [`Face`]'s variants (buildings; zeros for facades).
+    pub faces: [u64; 6],
+}
+
+/// Streamed hit and exceedance counts of every building and facade of a scenario over a set of
+/// flights. Build with [`MonteCarlo::run_risk`]; merge shards with [`merge`](Self::merge).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct RiskCounts {
+    /// Flights attempted (the denominator of the per-flight probabilities).
+    pub flights: u64,
+    /// The levels of the counts.
+    pub levels: RiskLevels,
+    /// The buildings of the scenario in order, then its facades.
+    pub targets: Vec<TargetCounts>,
+}
+
+/// What one flight contributes: its building contact and its first inbound pass through each
+/// facade, as (target position in [`RiskCounts::targets`], face, momentum, energy).
+pub(crate) struct RiskFlight(Vec<(usize, Option<Face>, f64, f64)>);
+
+const FACE_ORDER: [Face; 6] = [
+    Face::WallMinusU,
+    Face::WallPlusU,
+    Face::WallMinusW,
+    Face::WallPlusW,
+    Face::RoofMinusU,
+    Face::RoofPlusU,
+];
+
+impl RiskCounts {
+    fn new(buildings: usize, facades: usize, levels: RiskLevels) -> Self {
+        let counts = |target| TargetCounts {
+            target,
+            hits: 0,
+            momentum_above: vec![0; levels.momentum.len()],
+            energy_above: vec![0; levels.energy.len()],
+            faces: [0; 6],
+        };
+        let targets = (0..buildings)
+            .map(|i| counts(Target::Building(i)))
+            .chain((0..facades).map(|i| counts(Target::Facade(i))))
+            .collect();
+        Self {
+            flights: 0,
+            levels,
+            targets,
+        }
+    }
+
+    fn push(&mut self, flight: RiskFlight) {
+        self.flights += 1;
+        for (k, face, momentum, energy) in flight.0 {
+            let t = &mut self.targets[k];
+            t.hits += 1;
+            for (n, &l) in t.momentum_above.iter_mut().zip(&self.levels.momentum) {
+                *n += u64::from(momentum > l);
+            }
+            for (n, &l) in t.energy_above.iter_mut().zip(&self.levels.energy) {
+                *n += u64::from(energy > l);
+            }
+            if let Some(f) = face {
+                t.faces[FACE_ORDER.iter().position(|&g| g == f).expect("every face is listed")] += 1;
+            }
+        }
+    }
+
+    /// The counts of two sets of flights together (any two shards of one run).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `risk.levels` or `risk.targets` when the two were
+    /// counted at different levels or for different targets.
+    pub fn merge(mut self, other: &RiskCounts) -> Result<RiskCounts> {
+        if self.levels != other.levels {
+            return Err(Error::InvalidParameter {
+                name: "risk.levels",
+                value: f64::NAN,
+                reason: "shards must be counted at the same levels",
+            });
+        }
+        if self.targets.len() != other.targets.len()
+            || self
+                .targets
+                .iter()
+                .zip(&other.targets)
+                .any(|(a, b)| a.target != b.target)
+        {
+            return Err(Error::InvalidParameter {
+                name: "risk.targets",
+                value: other.targets.len() as f64,
+                reason: "shards must count the same targets",
+            });
+        }
+        self.flights += other.flights;
+        for (a, b) in self.targets.iter_mut().zip(&other.targets) {
+            a.hits += b.hits;
+            a.momentum_above
+                .iter_mut()
+                .zip(&b.momentum_above)
+                .for_each(|(x, y)| *x += y);
+            a.energy_above
+                .iter_mut()
+                .zip(&b.energy_above)
+                .for_each(|(x, y)| *x += y);
+            a.faces.iter_mut().zip(&b.faces).for_each(|(x, y)| *x += y);
+        }
+        Ok(self)
+    }
+
+    /// The counts of `target`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `target` when the scenario has no such target.
+    pub fn of(&self, target: Target) -> Result<&TargetCounts> {
+        self.targets
+            .iter()
+            .find(|t| t.target == target)
+            .ok_or(Error::InvalidParameter {
+                name: "target",
+                value: match target {
+                    Target::Building(i) | Target::Facade(i) => i as f64,
+                },
+                reason: "no target with this index in the scenario",
+            })
+    }
+
+    /// The hit probability of `target` per flight attempted, with its Wilson interval.
+    ///
+    /// # Errors
+    /// As [`of`](Self::of).
+    pub fn hit(&self, target: Target) -> Result<HitProbability> {
+        Ok(HitProbability::new(self.of(target)?.hits, self.flights))
+    }
+
+    /// The momentum exceedance curve of `target` at the run's momentum levels.
+    ///
+    /// # Errors
+    /// As [`of`](Self::of).
+    pub fn momentum_exceedance(&self, target: Target) -> Result<Vec<Exceedance>> {
+        let t = self.of(target)?;
+        Ok(curve(&self.levels.momentum, &t.momentum_above, t.hits, self.flights))
+    }
+
+    /// The energy exceedance curve of `target` at the run's energy levels.
+    ///
+    /// # Errors
+    /// As [`of`](Self::of).
+    pub fn energy_exceedance(&self, target: Target) -> Result<Vec<Exceedance>> {
+        let t = self.of(target)?;
+        Ok(curve(&self.levels.energy, &t.energy_above, t.hits, self.flights))
+    }
+
+    /// Hits of `target` per face that was hit (buildings), in the order of [`Face`]'s variants.
+    ///
+    /// # Errors
+    /// As [`of`](Self::of).
+    pub fn face_counts(&self, target: Target) -> Result<Vec<(Face, u64)>> {
+        let t = self.of(target)?;
+        Ok(FACE_ORDER
+            .iter()
+            .zip(t.faces)
+            .filter(|(_, n)| *n > 0)
+            .map(|(&f, n)| (f, n))
+            .collect())
+    }
+}
+
+/// The exceedance points from counts: P(> level | hit) = k/hits, per flight k/flights (the
+/// arithmetic of [`TargetHits`](super::TargetHits)'s curves).
+fn curve(levels: &[f64], above: &[u64], hits: u64, flights: u64) -> Vec<Exceedance> {
+    let hits = hits as f64;
+    levels
+        .iter()
+        .zip(above)
+        .map(|(&level, &k)| {
+            let k = k as f64;
+            Exceedance {
+                level,
+                given_hit: if hits > 0.0 { k / hits } else { f64::NAN },
+                per_flight: k / flights as f64,
+            }
+        })
+        .collect()
+}
+
+impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
+    /// The summary of the shard `range` together with the streamed risk counts of every
+    /// building and facade of the scenario at `levels`: hits (building contacts; first
+    /// inbound facade passes), exceedance counts of momentum m|v| and energy (total kinetic
+    /// energy at a building contact, translational at a facade pass), hits per face. No
+    /// outcome is stored: memory does not grow with the flight count. Shards merge with
+    /// [`Summary::merge`] and [`RiskCounts::merge`].
+    ///
+    /// # Errors
+    /// Those of [`run_range`](Self::run_range), and [`Error::InvalidParameter`] for a
+    /// non-finite level.
+    pub fn run_risk(&self, range: Range<u64>, levels: &RiskLevels) -> Result<(Summary, RiskCounts)> {
+        levels.validate()?;
+        let sc = self.scenario();
+        let (buildings, mass) = (sc.buildings.len(), sc.plate.mass());
+        let mut counts = RiskCounts::new(buildings, sc.facades.len(), levels.clone());
+        let summary = self.run_records(
+            range,
+            |sim, _, flown| {
+                let mut hits = Vec::new();
+                if let Ok((_, c)) = flown {
+                    if let Surface::Building { index, face } = c.surface {
+                        let (_, momentum, energy) = c.severity(sim.model().plate());
+                        hits.push((index, Some(face), momentum, energy.total()));
+                    }
+                    for (k, _) in sim.facades().iter().enumerate() {
+                        if let Some(p) = sim.facade_passes().iter().find(|p| p.facade == k && p.inbound) {
+                            let speed = p.velocity.length();
+                            hits.push((buildings + k, None, mass * speed, 0.5 * mass * speed * speed));
+                        }
+                    }
+                }
+                RiskFlight(hits)
+            },
+            |flight| counts.push(flight),
+        )?;
+        Ok((summary, counts))
+    }
+}
