@@ -7,7 +7,7 @@
 mod support;
 
 use std::path::PathBuf;
-use support::{Args, Chart};
+use support::{heat, Args, Chart};
 use windborne::aero::AnalyticPlate;
 use windborne::scenario::{kordi_scenario_deg, wind_tunnel_targets_deg};
 use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
@@ -62,7 +62,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         // error surface over (δ_v, δ_w) as coloured dots (at the best r when calibrating r)
         let r_best = r.best_grid.values.get(2).copied();
         let mut ch = Chart::new(
-            &format!("SRSS error, θ_w = {dir}° (darker = smaller)"),
+            &format!("SRSS error of the calibration grid, θ_w = {dir}°"),
             "δ_v,max",
             "δ_w,max",
             (-0.05, 1.05),
@@ -70,10 +70,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         );
         let emax = r.grid.iter().map(|p| p.error).fold(0.0, f64::max);
         for p in r.grid.iter().filter(|p| p.values.get(2).copied() == r_best) {
-            let shade = (255.0 * (p.error / emax).sqrt()) as u8;
-            ch.scatter(&[(p.values[0], p.values[1])], &format!("rgb({shade},{shade},255)"), 9.0);
+            ch.scatter(&[(p.values[0], p.values[1])], &heat(p.error / emax), 9.0);
         }
+        ch.colour_scale(0.0, emax, "SRSS error");
         ch.scatter(&[(r.best.values[0], r.best.values[1])], "#d62728", 4.0);
+        ch.legend(0, "#d62728", "refined optimum");
         std::fs::write(out.join(format!("error_surface_{dir}.svg")), ch.finish())?;
     }
     println!("plots written to {}", out.display());

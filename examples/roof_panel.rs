@@ -10,7 +10,8 @@ mod support;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use support::{bin_counts, range_of, Args, Chart};
+use clap::Parser;
+use support::{bin_counts, range_of, Chart};
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::MonteCarlo;
 use windborne::scenario::{
@@ -20,24 +21,48 @@ use windborne::scenario::{
 use windborne::stats::{fit_lognormal, kolmogorov_p_value, ks_lognormal, ks_statistic};
 use windborne::wind::{GriddedField, WindFieldSpec};
 
-const HELP: &str = "roof_panel: Monte Carlo flights of the Kordi et al. (2010) roof panel
-
-usage: cargo run --release --example roof_panel -- [options]
-  --flights N     flights per direction (default: Table 4 counts 2000/750/1750/1500/2000)
-  --seed S        master seed (default 2010)
-  --dt H          RK4 time step, s (default 0.05)
-  --direction D   comma-separated wind directions, degrees (default 0,15,30,45,60)
-  --out DIR       output folder (default target/windborne/roof_panel)
-  --threads N     worker threads (default: all cores)
-  --bootstrap B   parametric-bootstrap replicates for the KS p-value (default 500)
-  --field F       mean wind field: uniform (the paper's), profile (open-country log law),
-                  prime-wake (profile + PRIME wake of the source building), or grid:FILE
-                  (a gridded field file, placed at the building centre, profile outside);
-                  default: the preset's (kordi_scenario_deg)
-  --building B    source building as a solid target: yes or no (default yes)
-  --gust G        preset (the paper's uniform gusts, Table 3 midpoints; default), local
-                  (Ornstein-Uhlenbeck gusts from the field's own k and epsilon: needs a
-                  field with turbulence, e.g. --field cfd), or none";
+/// Monte Carlo flights of the Kordi et al. (2010) roof panel at the five wind directions,
+/// compared with the wind tunnel (Tables 5 and 6, distribution fits, plots).
+#[derive(Parser, Debug)]
+#[command(name = "roof_panel")]
+struct Cli {
+    /// Flights per direction, at least 10 (the distribution fits need them) [default: the
+    /// Table 4 counts 2000/750/1750/1500/2000]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(10..))]
+    flights: Option<u64>,
+    /// Master seed
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// RK4 time step, s
+    #[arg(long, default_value_t = 0.05)]
+    dt: f64,
+    /// Wind directions θ_w, degrees, comma-separated
+    #[arg(long, value_delimiter = ',', default_value = "0,15,30,45,60")]
+    direction: Vec<f64>,
+    /// Output folder [default: <cargo target dir>/windborne/roof_panel]
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads [default: all cores]
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Parametric-bootstrap replicates for the KS p-value
+    #[arg(long, default_value_t = 500)]
+    bootstrap: usize,
+    /// Mean wind field: uniform (the paper's), profile (open-country log law), prime-wake
+    /// (profile + PRIME wake of the source building), cfd (the committed CFD field), or
+    /// grid:FILE (a gridded field file, placed at the building centre, profile outside)
+    /// [default: the preset's, kordi_scenario_deg]
+    #[arg(long)]
+    field: Option<String>,
+    /// Source building as a solid target: yes or no
+    #[arg(long, default_value = "yes", value_parser = ["yes", "no"])]
+    building: String,
+    /// Gusts: preset (the paper's uniform gusts, Table 3 midpoints), local
+    /// (Ornstein-Uhlenbeck gusts from the field's own k and ε: needs a field with turbulence,
+    /// e.g. --field cfd), or none
+    #[arg(long, default_value = "preset", value_parser = ["preset", "local", "none"])]
+    gust: String,
+}
 
 /// The scenario for one direction from the command line's field and building choices.
 fn scenario(dir: f64, field: Option<&str>, building: bool) -> Result<Scenario, Box<dyn std::error::Error>> {
@@ -63,21 +88,13 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse(HELP);
-    let seed: u64 = args.get("seed", 2010);
-    let dt: f64 = args.get("dt", 0.05);
-    let directions = args.list("direction", &[0.0, 15.0, 30.0, 45.0, 60.0]);
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/roof_panel"));
-    let flights: Option<u64> = args.opt("flights");
-    let threads: Option<usize> = args.opt("threads");
-    let replicates: usize = args.get("bootstrap", 500);
-    let field = args.raw("field");
-    let gust = args.raw("gust").unwrap_or("preset");
-    let building = match args.raw("building").unwrap_or("yes") {
-        "yes" => true,
-        "no" => false,
-        other => return Err(format!("--building must be yes or no, not `{other}`").into()),
-    };
+    let cli = Cli::parse();
+    let (seed, dt, directions, flights, threads) = (cli.seed, cli.dt, cli.direction, cli.flights, cli.threads);
+    let replicates = cli.bootstrap;
+    let out = cli.out.unwrap_or_else(|| support::default_out("roof_panel"));
+    let field = cli.field.as_deref();
+    let gust = cli.gust.as_str();
+    let building = cli.building == "yes";
     std::fs::create_dir_all(&out)?;
 
     let started = std::time::Instant::now();
@@ -140,10 +157,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             s.tally.failed()
         );
         // Table 6: normalised impact speed
-        let g = |v: Option<f64>| v.map_or("   –".to_string(), |v| format!("{v:.2}"));
+        let g = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.2}"));
         let _ = writeln!(
             t6,
-            "{dir:>5}° | {} {} | {} {} | {:.3} {:.3} | {:.3} {:.3}",
+            "{dir:>5}° | {:>5} {:>5} | {:>5} {:>5} | {:>5.3} {:>5.3} | {:>5.3} {:>5.3}",
             g(tunnel.and_then(|t| t.v_mag_mean)),
             g(tunnel.and_then(|t| t.v_mag_std)),
             g(paper.and_then(|p| p.v_mag_mean)),
@@ -280,12 +297,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "\nTable 5 — landing position (m), wind tunnel (Kordi et al. 2010) vs this model (seed {seed}, h = {dt} s)"
     );
-    println!("  θ_w  ground contacts |      tunnel         |          model          | ε_Xavg  | paper's | failed");
-    println!("                       | Xavg Zavg  Xσ   Zσ  |  Xavg  Zavg    Xσ    Zσ |  (ours) |  ε_Xavg |");
+    println!("  θ_w  ground contacts |       tunnel        |          model          | ε_Xavg  | paper's | failed");
+    println!("                       | Xavg Zavg   Xσ   Zσ |  Xavg  Zavg    Xσ    Zσ |  (ours) |  ε_Xavg |");
     println!("  (ground: flights landed on the ground, which the statistics cover; contacts: fraction ended on the source building)");
     print!("{t5}");
     println!("\nTable 6 — normalised impact speed V̄_mag = |v|/V_H (and V̄_x of this model)");
-    println!("  θ_w  | tunnel avg σ | paper avg σ | model avg σ | model V̄_x avg σ");
+    println!("   θ_w |    tunnel   |    paper    |    model    |  model v_x  ");
+    println!("       |   avg     σ |   avg     σ |   avg     σ |   avg     σ ");
     print!("{t6}");
     println!("\nLognormal fit of V̄_mag (MLE on logs), one-sample KS: classical p (optimistic: fitted to the same data) and parametric-bootstrap p ({replicates} refits)");
     print!("{fits}");

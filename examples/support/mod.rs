@@ -1,11 +1,11 @@
-//! Helpers shared by the examples: a tiny SVG plotter and a command-line parser.
+//! Helpers shared by the examples: charts (plotters, SVG back end) and a command-line parser.
 //! (Examples only: the library itself neither plots nor parses arguments.)
 #![allow(dead_code)]
 
 pub mod cfd_axes;
 
+use plotters::prelude::*;
 use std::collections::HashMap;
-use std::fmt::Write as _;
 
 /// Runs an example's body: an error is printed with its `Display` form (not `Debug`) and
 /// the process exits with status 1.
@@ -17,6 +17,17 @@ pub fn exit_on_error(result: Result<(), Box<dyn std::error::Error>>) -> std::pro
             std::process::ExitCode::FAILURE
         }
     }
+}
+
+/// The default output folder of example `name`: `windborne/<name>` in the cargo target
+/// directory the example was built into (found from the executable's path, so that it follows
+/// `CARGO_TARGET_DIR`; `target/windborne/<name>` when that cannot be found).
+pub fn default_out(name: &str) -> std::path::PathBuf {
+    let target = std::env::current_exe()
+        .ok()
+        .and_then(|exe| Some(exe.parent()?.parent()?.parent()?.to_path_buf()))
+        .filter(|t| t.is_dir());
+    target.unwrap_or_else(|| "target".into()).join("windborne").join(name)
 }
 
 /// Parsed `--key value` / `--flag` arguments.
@@ -97,194 +108,217 @@ impl Args {
     }
 }
 
-/// A minimal SVG chart with linear axes.
+/// A chart with linear axes, drawn with plotters' SVG back end: rounded ticks, a light grid,
+/// a legend, and optionally a colour scale. The primitives are collected and drawn by
+/// [`finish`](Self::finish).
 pub struct Chart {
-    w: f64,
-    h: f64,
-    x0: f64,
-    x1: f64,
-    y0: f64,
-    y1: f64,
-    body: String,
     title: String,
     xlabel: String,
     ylabel: String,
+    x: (f64, f64),
+    y: (f64, f64),
+    items: Vec<Item>,
+    legend: Vec<(usize, RGBColor, String)>,
+    scale: Option<(f64, f64, String)>,
 }
 
-const M: (f64, f64, f64, f64) = (60.0, 20.0, 40.0, 50.0); // left, right, top, bottom
+enum Item {
+    Dots(Vec<(f64, f64)>, RGBColor, f64),
+    Line(Vec<(f64, f64)>, RGBColor, f64),
+    Bars(Vec<(f64, f64, f64)>, RGBColor),
+    Outline(Vec<(f64, f64)>, RGBColor),
+}
+
+/// A colour from "#rgb", "#rrggbb", "rgb(r,g,b)", "black" or "white" (grey otherwise).
+fn colour(c: &str) -> RGBColor {
+    let hex = |h: &str| u8::from_str_radix(h, 16).unwrap_or(128);
+    if let Some(h) = c.strip_prefix('#') {
+        return match h.len() {
+            3 => {
+                let d = |i: usize| hex(&h[i..i + 1].repeat(2));
+                RGBColor(d(0), d(1), d(2))
+            }
+            6 => RGBColor(hex(&h[0..2]), hex(&h[2..4]), hex(&h[4..6])),
+            _ => RGBColor(128, 128, 128),
+        };
+    }
+    if let Some(v) = c.strip_prefix("rgb(").and_then(|r| r.strip_suffix(')')) {
+        let p: Vec<u8> = v.split(',').map(|t| t.trim().parse().unwrap_or(128)).collect();
+        if p.len() == 3 {
+            return RGBColor(p[0], p[1], p[2]);
+        }
+    }
+    match c {
+        "black" => BLACK,
+        "white" => WHITE,
+        _ => RGBColor(128, 128, 128),
+    }
+}
+
+/// The colour of `t` ∈ [0, 1] on the charts' sequential scale (dark blue → teal → yellow,
+/// the end points and middle of viridis).
+pub fn heat(t: f64) -> String {
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 1.0 };
+    let (a, mid, b) = ((68.0, 1.0, 84.0), (33.0, 145.0, 140.0), (253.0, 231.0, 37.0));
+    let lerp = |p: (f64, f64, f64), q: (f64, f64, f64), s: f64| {
+        ((p.0 + (q.0 - p.0) * s) as u8, (p.1 + (q.1 - p.1) * s) as u8, (p.2 + (q.2 - p.2) * s) as u8)
+    };
+    let (r, g, bl) = if t < 0.5 { lerp(a, mid, 2.0 * t) } else { lerp(mid, b, 2.0 * t - 1.0) };
+    format!("rgb({r},{g},{bl})")
+}
 
 impl Chart {
-    /// Chart of `w × h` pixels showing x ∈ [x0, x1], y ∈ [y0, y1].
-    pub fn new(title: &str, xlabel: &str, ylabel: &str, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> Self {
+    /// A chart showing x ∈ [x0, x1], y ∈ [y0, y1].
+    pub fn new(title: &str, xlabel: &str, ylabel: &str, x: (f64, f64), y: (f64, f64)) -> Self {
+        let fix = |(a, b): (f64, f64)| {
+            if a.is_finite() && b.is_finite() && b > a {
+                (a, b)
+            } else {
+                (0.0, 1.0)
+            }
+        };
         Self {
-            w: 640.0,
-            h: 420.0,
-            x0,
-            x1,
-            y0,
-            y1,
-            body: String::new(),
             title: title.into(),
             xlabel: xlabel.into(),
             ylabel: ylabel.into(),
+            x: fix(x),
+            y: fix(y),
+            items: Vec::new(),
+            legend: Vec::new(),
+            scale: None,
         }
     }
-    fn px(&self, x: f64) -> f64 {
-        M.0 + (x - self.x0) / (self.x1 - self.x0) * (self.w - M.0 - M.1)
-    }
-    fn py(&self, y: f64) -> f64 {
-        self.h - M.3 - (y - self.y0) / (self.y1 - self.y0) * (self.h - M.2 - M.3)
-    }
-    /// Dots.
+    /// Dots of radius `r` pixels.
     pub fn scatter(&mut self, pts: &[(f64, f64)], color: &str, r: f64) {
-        for &(x, y) in pts {
-            if x.is_finite() && y.is_finite() {
-                let _ = write!(
-                    self.body,
-                    r#"<circle cx="{:.1}" cy="{:.1}" r="{r}" fill="{color}" fill-opacity="0.55"/>"#,
-                    self.px(x),
-                    self.py(y)
-                );
-            }
-        }
+        let pts = pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        self.items.push(Item::Dots(pts, colour(color), r));
     }
     /// A polyline.
     pub fn line(&mut self, pts: &[(f64, f64)], color: &str, width: f64) {
-        let d: Vec<String> = pts
-            .iter()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .map(|&(x, y)| format!("{:.1},{:.1}", self.px(x), self.py(y)))
-            .collect();
-        let _ = write!(
-            self.body,
-            r#"<polyline points="{}" fill="none" stroke="{color}" stroke-width="{width}"/>"#,
-            d.join(" ")
-        );
+        let pts = pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        self.items.push(Item::Line(pts, colour(color), width));
     }
     /// Histogram bars of `counts` over equal bins from `lo` to `hi`, scaled as a density.
     pub fn histogram(&mut self, lo: f64, hi: f64, counts: &[usize], color: &str) {
-        let n: usize = counts.iter().sum();
+        let n: usize = counts.iter().sum::<usize>().max(1);
         let bw = (hi - lo) / counts.len() as f64;
-        for (k, &c) in counts.iter().enumerate() {
-            let dens = c as f64 / (n as f64 * bw);
-            let (xa, xb) = (self.px(lo + k as f64 * bw), self.px(lo + (k + 1) as f64 * bw));
-            let (ya, yb) = (self.py(dens), self.py(0.0));
-            let _ = write!(
-                self.body,
-                r#"<rect x="{xa:.1}" y="{ya:.1}" width="{:.1}" height="{:.1}" fill="{color}" fill-opacity="0.5" stroke="white"/>"#,
-                xb - xa,
-                yb - ya
-            );
-        }
+        let bars = counts
+            .iter()
+            .enumerate()
+            .map(|(k, &c)| (lo + k as f64 * bw, lo + (k + 1) as f64 * bw, c as f64 / (n as f64 * bw)))
+            .collect();
+        self.items.push(Item::Bars(bars, colour(color)));
     }
     /// An axis-aligned rectangle outline in data coordinates.
     pub fn rect(&mut self, (xa, ya): (f64, f64), (xb, yb): (f64, f64), color: &str) {
-        let (l, r) = (self.px(xa.min(xb)), self.px(xa.max(xb)));
-        let (t, b) = (self.py(ya.max(yb)), self.py(ya.min(yb)));
-        let _ = write!(
-            self.body,
-            r#"<rect x="{l:.1}" y="{t:.1}" width="{:.1}" height="{:.1}" fill="none" stroke="{color}" stroke-width="1.5"/>"#,
-            r - l,
-            b - t
-        );
+        self.polygon(&[(xa, ya), (xb, ya), (xb, yb), (xa, yb)], color);
     }
     /// A polygon outline in data coordinates.
     pub fn polygon(&mut self, pts: &[(f64, f64)], color: &str) {
-        let d: Vec<String> = pts
-            .iter()
-            .map(|&(x, y)| format!("{:.1},{:.1}", self.px(x), self.py(y)))
-            .collect();
-        let _ = write!(
-            self.body,
-            r#"<polygon points="{}" fill="none" stroke="{color}" stroke-width="1.5"/>"#,
-            d.join(" ")
-        );
+        let mut closed = pts.to_vec();
+        closed.extend(pts.first().copied());
+        self.items.push(Item::Outline(closed, colour(color)));
     }
     /// A legend entry (row k).
     pub fn legend(&mut self, k: usize, color: &str, text: &str) {
-        let (x, y) = (self.w - M.1 - 200.0, M.2 + 16.0 + 18.0 * k as f64);
-        let _ = write!(
-            self.body,
-            r#"<rect x="{x}" y="{}" width="12" height="12" fill="{color}"/><text x="{}" y="{}" font-size="12">{}</text>"#,
-            y - 10.0,
-            x + 18.0,
-            y,
-            esc(text)
-        );
+        self.legend.push((k, colour(color), text.into()));
+    }
+    /// A colour scale beside the plot, from [`heat`]`(0)` at `lo` to `heat(1)` at `hi`.
+    pub fn colour_scale(&mut self, lo: f64, hi: f64, label: &str) {
+        self.scale = Some((lo, hi, label.into()));
     }
     /// The finished SVG document.
     pub fn finish(&self) -> String {
-        let mut s = format!(
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" font-family="sans-serif"><rect width="100%" height="100%" fill="white"/>"#,
-            self.w, self.h
-        );
-        let (l, r, t, b) = (M.0, self.w - M.1, M.2, self.h - M.3);
-        let _ = write!(
-            s,
-            r#"<rect x="{l}" y="{t}" width="{}" height="{}" fill="none" stroke="black"/>"#,
-            r - l,
-            b - t
-        );
-        for k in 0..=5 {
-            let fx = self.x0 + (self.x1 - self.x0) * k as f64 / 5.0;
-            let fy = self.y0 + (self.y1 - self.y0) * k as f64 / 5.0;
-            let _ = write!(
-                s,
-                r#"<text x="{:.1}" y="{}" font-size="11" text-anchor="middle">{}</text>"#,
-                self.px(fx),
-                b + 16.0,
-                tick(fx)
-            );
-            let _ = write!(
-                s,
-                r#"<text x="{}" y="{:.1}" font-size="11" text-anchor="end">{}</text>"#,
-                l - 6.0,
-                self.py(fy) + 4.0,
-                tick(fy)
-            );
-            let _ = write!(
-                s,
-                r##"<line x1="{l}" x2="{r}" y1="{:.1}" y2="{:.1}" stroke="#ddd"/>"##,
-                self.py(fy),
-                self.py(fy)
-            );
+        let mut svg = String::new();
+        if let Err(e) = self.draw(&mut svg) {
+            eprintln!("warning: plot `{}` not drawn: {e}", self.title);
         }
-        let _ = write!(
-            s,
-            r#"<text x="{}" y="22" font-size="14" text-anchor="middle">{}</text>"#,
-            self.w / 2.0,
-            esc(&self.title)
-        );
-        let _ = write!(
-            s,
-            r#"<text x="{}" y="{}" font-size="12" text-anchor="middle">{}</text>"#,
-            (l + r) / 2.0,
-            self.h - 12.0,
-            esc(&self.xlabel)
-        );
-        let _ = write!(
-            s,
-            r#"<text x="16" y="{}" font-size="12" text-anchor="middle" transform="rotate(-90 16 {})">{}</text>"#,
-            (t + b) / 2.0,
-            (t + b) / 2.0,
-            esc(&self.ylabel)
-        );
-        s.push_str(&self.body);
-        s.push_str("</svg>\n");
-        s
+        svg
     }
-}
 
-fn tick(v: f64) -> String {
-    if v.abs() >= 100.0 || v == v.round() {
-        format!("{v:.0}")
-    } else {
-        format!("{v:.2}")
+    fn draw(&self, svg: &mut String) -> Result<(), String> {
+        let width = if self.scale.is_some() { 740 } else { 640 };
+        let root = SVGBackend::with_string(svg, (width, 420)).into_drawing_area();
+        let e = |e: &dyn std::fmt::Display| e.to_string();
+        root.fill(&WHITE).map_err(|x| e(&x))?;
+        let (main, side) = root.split_horizontally(640);
+        let mut chart = ChartBuilder::on(&main)
+            .caption(&self.title, ("sans-serif", 15))
+            .margin(12)
+            .x_label_area_size(38)
+            .y_label_area_size(56)
+            .build_cartesian_2d(self.x.0..self.x.1, self.y.0..self.y.1)
+            .map_err(|x| e(&x))?;
+        chart
+            .configure_mesh()
+            .x_desc(self.xlabel.as_str())
+            .y_desc(self.ylabel.as_str())
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(|x| e(&x))?;
+        for item in &self.items {
+            let drawn = match item {
+                Item::Dots(pts, c, r) => {
+                    let style = c.mix(0.6).filled();
+                    chart.draw_series(pts.iter().map(|&p| Circle::new(p, r.round().max(1.0) as i32, style)))
+                }
+                Item::Line(pts, c, w) => {
+                    chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(w.round().max(1.0) as u32)))
+                }
+                Item::Bars(bars, c) => chart.draw_series(
+                    bars.iter()
+                        .map(|&(a, b, h)| Rectangle::new([(a, 0.0), (b, h)], c.mix(0.5).filled())),
+                ),
+                Item::Outline(pts, c) => chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2))),
+            };
+            drawn.map_err(|x| e(&x))?;
+        }
+        let mut rows = self.legend.clone();
+        rows.sort_by_key(|r| r.0);
+        for (_, c, text) in rows {
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                .map_err(|x| e(&x))?
+                .label(text)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], c.filled()));
+        }
+        if !self.legend.is_empty() {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(180, 180, 180))
+                .draw()
+                .map_err(|x| e(&x))?;
+        }
+        if let Some((lo, hi, label)) = &self.scale {
+            let (lo, hi) = if hi > lo { (*lo, *hi) } else { (*lo, lo + 1.0) };
+            let mut bar = ChartBuilder::on(&side)
+                .caption(label.as_str(), ("sans-serif", 12))
+                .margin_top(30)
+                .margin_bottom(50)
+                .margin_left(10)
+                .margin_right(10)
+                .right_y_label_area_size(46)
+                .build_cartesian_2d(0.0..1.0, lo..hi)
+                .map_err(|x| e(&x))?;
+            bar.configure_mesh()
+                .disable_x_mesh()
+                .disable_y_mesh()
+                .disable_x_axis()
+                .draw()
+                .map_err(|x| e(&x))?;
+            let n = 64;
+            bar.draw_series((0..n).map(|k| {
+                let a = lo + (hi - lo) * k as f64 / n as f64;
+                let b = lo + (hi - lo) * (k + 1) as f64 / n as f64;
+                Rectangle::new([(0.0, a), (1.0, b)], colour(&heat((k as f64 + 0.5) / n as f64)).filled())
+            }))
+            .map_err(|x| e(&x))?;
+        }
+        root.present().map_err(|x| e(&x))?;
+        Ok(())
     }
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// Histogram counts of `x` over `bins` equal bins in [lo, hi].
@@ -299,7 +333,7 @@ pub fn bin_counts(x: &[f64], lo: f64, hi: f64, bins: usize) -> Vec<usize> {
     c
 }
 
-/// Padded range of the data.
+/// Range of the data, padded by `pad` of its width on each side (not below 0 for data ≥ 0).
 pub fn range_of(x: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in x.filter(|v| v.is_finite()) {
@@ -310,5 +344,7 @@ pub fn range_of(x: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
         return (0.0, 1.0);
     }
     let d = (hi - lo).max(1e-9) * pad;
-    (lo - d, hi + d)
+    // the axis starts where the data start: padding never takes non-negative data below 0
+    let low = if lo >= 0.0 { (lo - d).max(0.0) } else { lo - d };
+    (low, hi + d)
 }
