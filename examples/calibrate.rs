@@ -6,8 +6,9 @@
 
 mod support;
 
+use clap::Parser;
 use std::path::PathBuf;
-use support::{heat, Args, Chart};
+use support::{heat, Chart};
 use windborne::aero::AnalyticPlate;
 use windborne::scenario::{kordi_scenario_deg, wind_tunnel_targets_deg};
 use windborne::studies::{calibrate, Calibration, Parameter, TargetStats};
@@ -16,15 +17,32 @@ fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
+/// Gust-factor calibration against the wind-tunnel landing statistics: a grid search of
+/// (δ_v,max, δ_w,max), then compass refinement, per direction.
+#[derive(Parser, Debug)]
+#[command(name = "calibrate")]
+struct Cli {
+    /// Wind directions θ_w, degrees, comma-separated (tabulated: 0, 15, 30, 45, 60)
+    #[arg(long, value_delimiter = ',', default_value = "0,15,30,45,60")]
+    direction: Vec<f64>,
+    /// Flights per grid point, at least 10
+    #[arg(long, default_value_t = 500, value_parser = clap::value_parser!(u64).range(10..))]
+    flights: u64,
+    /// Master seed (common random numbers across the grid)
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// Calibrate the flight-wind ratio r too
+    #[arg(long)]
+    ratio: bool,
+    /// Output folder [default: <cargo target dir>/windborne/calibrate]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse(
-        "calibrate [--direction LIST=0,15,30,45,60] [--flights N=500] [--seed S=2010] [--ratio] [--out DIR]",
-    );
-    let dirs = args.list("direction", &[0.0, 15.0, 30.0, 45.0, 60.0]);
-    let flights: u64 = args.get("flights", 500);
-    let seed: u64 = args.get("seed", 2010);
-    let with_ratio = args.raw("ratio").is_some();
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/calibrate"));
+    let cli = Cli::parse();
+    let (dirs, flights, seed, with_ratio) = (cli.direction, cli.flights, cli.seed, cli.ratio);
+    let out = cli.out.unwrap_or_else(|| support::default_out("calibrate"));
     std::fs::create_dir_all(&out)?;
     let grid: Vec<f64> = (0..=10).map(|k| 0.1 * k as f64).collect();
     for dir in dirs {

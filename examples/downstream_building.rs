@@ -9,39 +9,52 @@
 
 mod support;
 
+use clap::Parser;
 use glam::DVec3;
 use std::path::PathBuf;
-use support::{range_of, Args, Chart};
+use support::{range_of, Chart};
 use windborne::geometry::rotate_y;
 use windborne::montecarlo::MonteCarlo;
 use windborne::risk::TargetHits;
 use windborne::scenario::kordi_scenario_deg;
 use windborne::targets::{Building, Face};
 
-const HELP: &str = "downstream_building: hit probability and impact severity on a house downstream
-
-usage: cargo run --release --example downstream_building -- [options]
-  --flights N      flights per direction (default 5000)
-  --seed S         master seed (default 2010)
-  --direction D    comma-separated wind directions, degrees (default 0,30)
-  --gap G          distance from the source centre to the target's upwind wall, m (default 20)
-  --momentum LIST  momentum levels, kg m/s (default 200,400,600,800,1000)
-  --energy LIST    kinetic-energy levels, J (default 1000,5000,10000,20000)
-  --out DIR        output folder (default target/windborne/downstream_building)";
+/// Hit probability and impact severity on a house downstream of the Kordi roof panel's house.
+#[derive(Parser, Debug)]
+#[command(name = "downstream_building")]
+struct Cli {
+    /// Flights per direction, at least 1
+    #[arg(long, default_value_t = 5000, value_parser = clap::value_parser!(u64).range(1..))]
+    flights: u64,
+    /// Master seed
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// Wind directions θ_w, degrees, comma-separated
+    #[arg(long, value_delimiter = ',', default_value = "0,30")]
+    direction: Vec<f64>,
+    /// Distance from the source building's centre to the target's upwind wall, m
+    #[arg(long, default_value_t = 20.0)]
+    gap: f64,
+    /// Momentum levels of the exceedance curve, kg m/s, comma-separated
+    #[arg(long, value_delimiter = ',', default_value = "200,400,600,800,1000")]
+    momentum: Vec<f64>,
+    /// Kinetic-energy levels of the exceedance curve, J, comma-separated
+    #[arg(long, value_delimiter = ',', default_value = "1000,5000,10000,20000")]
+    energy: Vec<f64>,
+    /// Output folder [default: <cargo target dir>/windborne/downstream_building]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
 
 fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse(HELP);
-    let flights: u64 = args.get("flights", 5000);
-    let seed: u64 = args.get("seed", 2010);
-    let gap: f64 = args.get("gap", 20.0);
-    let directions = args.list("direction", &[0.0, 30.0]);
-    let m_levels = args.list("momentum", &[200.0, 400.0, 600.0, 800.0, 1000.0]);
-    let e_levels = args.list("energy", &[1000.0, 5000.0, 10000.0, 20000.0]);
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/downstream_building"));
+    let cli = Cli::parse();
+    let (flights, seed, gap, directions) = (cli.flights, cli.seed, cli.gap, cli.direction);
+    let (m_levels, e_levels) = (cli.momentum, cli.energy);
+    let out = cli.out.unwrap_or_else(|| support::default_out("downstream_building"));
     std::fs::create_dir_all(&out)?;
 
     for &dir in &directions {

@@ -5,8 +5,9 @@
 
 mod support;
 
+use clap::Parser;
 use std::path::PathBuf;
-use support::{range_of, Args, Chart};
+use support::{range_of, Chart};
 use windborne::aero::AnalyticPlate;
 use windborne::scenario::{kordi_scenario_deg, wind_tunnel_targets_deg};
 use windborne::studies::gust_sampling_study;
@@ -15,12 +16,28 @@ fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
+/// Landing scatter and statistics of the paper's five gust-sampling schemes at h = 0.05 s.
+#[derive(Parser, Debug)]
+#[command(name = "gust_sampling_study")]
+struct Cli {
+    /// Wind direction θ_w, degrees
+    #[arg(long, default_value_t = 0.0)]
+    direction: f64,
+    /// Flights per scheme, at least 2 (for the standard deviations)
+    #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u64).range(2..))]
+    flights: u64,
+    /// Master seed
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// Output folder [default: <cargo target dir>/windborne/gust_sampling_study]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse("gust_sampling_study [--direction D=0] [--flights N=2000] [--seed S=2010] [--out DIR]");
-    let dir: f64 = args.get("direction", 0.0);
-    let flights: u64 = args.get("flights", 2000);
-    let seed: u64 = args.get("seed", 2010);
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/gust_sampling_study"));
+    let cli = Cli::parse();
+    let (dir, flights, seed) = (cli.direction, cli.flights, cli.seed);
+    let out = cli.out.unwrap_or_else(|| support::default_out("gust_sampling_study"));
     std::fs::create_dir_all(&out)?;
     let results = gust_sampling_study(&kordi_scenario_deg(dir)?, &AnalyticPlate::default(), flights, seed)?;
     let t = wind_tunnel_targets_deg(dir);

@@ -7,10 +7,10 @@
 
 mod support;
 
+use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use clap::Parser;
 use support::{bin_counts, range_of, Chart};
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::MonteCarlo;

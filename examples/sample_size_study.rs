@@ -5,8 +5,9 @@
 
 mod support;
 
+use clap::Parser;
 use std::path::PathBuf;
-use support::{Args, Chart};
+use support::Chart;
 use windborne::montecarlo::MonteCarlo;
 use windborne::scenario::kordi_scenario_deg;
 use windborne::studies::sample_size_study;
@@ -15,11 +16,26 @@ fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
+/// STD and COV of landing x and z for N = 100, 250, 500 … 3000 nested flights, and the N
+/// after which each stays within the tolerance.
+#[derive(Parser, Debug)]
+#[command(name = "sample_size_study")]
+struct Cli {
+    /// Master seed
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// Relative tolerance within which a statistic must stay (0.05: 5 %)
+    #[arg(long, default_value_t = 0.05)]
+    tolerance: f64,
+    /// Output folder [default: <cargo target dir>/windborne/sample_size_study]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse("sample_size_study [--seed S=2010] [--tolerance T=0.05] [--out DIR]");
-    let seed: u64 = args.get("seed", 2010);
-    let tol: f64 = args.get("tolerance", 0.05);
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/sample_size_study"));
+    let cli = Cli::parse();
+    let (seed, tol) = (cli.seed, cli.tolerance);
+    let out = cli.out.unwrap_or_else(|| support::default_out("sample_size_study"));
     std::fs::create_dir_all(&out)?;
     let counts: Vec<usize> = std::iter::once(100).chain((1..=12).map(|k| 250 * k)).collect();
     println!("direction | required N (x STD, x COV, z STD, z COV) | paper (Table 4)");

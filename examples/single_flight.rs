@@ -2,38 +2,54 @@
 //! and writes the trajectory as CSV.
 //!
 //! ```text
-//! cargo run --release --example single_flight -- [direction_deg] [wind_speed] [time_step] [out.csv]
+//! cargo run --release --example single_flight -- --help
 //! ```
 
+mod support;
+
+use clap::Parser;
 use std::fmt::Write as _;
+use std::path::PathBuf;
 use windborne::prelude::*;
 use windborne::scenario::{interpolated_row_deg, start_state};
 
+/// One deterministic roof-panel flight (the Kordi et al. 2010 start, no gusts): prints the
+/// impact and writes the trajectory (t, position, velocity, quaternion, angular velocity) as CSV.
+#[derive(Parser, Debug)]
+#[command(name = "single_flight")]
+struct Cli {
+    /// Wind direction θ_w, degrees
+    #[arg(long, default_value_t = 0.0)]
+    direction: f64,
+    /// Wind speed V_H, m/s [default: the Table 1 mean for the direction]
+    #[arg(long)]
+    wind_speed: Option<f64>,
+    /// RK4 time step, s
+    #[arg(long, default_value_t = 0.05)]
+    dt: f64,
+    /// Trajectory CSV [default: <cargo target dir>/windborne/single_flight/trajectory.csv]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 fn main() -> std::process::ExitCode {
-    match run() {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    support::exit_on_error(run())
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.iter().any(|a| a == "--help" || a == "-h") {
-        println!(
-            "usage: single_flight [direction_deg=0] [wind_speed=Table-1 mean] [time_step=0.05] [out=single_flight.csv]"
-        );
-        return Ok(());
-    }
-    let direction: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.0);
-    let v_h: f64 = match args.get(1) {
-        Some(s) => s.parse()?,
+    let cli = Cli::parse();
+    let direction = cli.direction;
+    let v_h = match cli.wind_speed {
+        Some(v) => v,
         None => interpolated_row_deg(direction)?.speed_mean,
     };
-    let h: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.05);
-    let out = args.get(3).cloned().unwrap_or_else(|| "single_flight.csv".into());
+    let h = cli.dt;
+    let out = cli
+        .out
+        .unwrap_or_else(|| support::default_out("single_flight").join("trajectory.csv"));
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
 
     let mut sim = Simulation::builder()
         .plate(Plate::roof_sheathing())
@@ -95,6 +111,6 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             c.velocity.length()
         );
     }
-    println!("trajectory written to {out}");
+    println!("trajectory written to {}", out.display());
     Ok(())
 }

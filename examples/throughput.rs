@@ -12,8 +12,8 @@
 
 mod support;
 
+use clap::Parser;
 use support::cfd_axes::cfd_like_axes;
-use support::Args;
 use windborne::montecarlo::{Lanes, MonteCarlo};
 use windborne::scenario::{kordi_paper_scenario_deg, kordi_placed_grid, kordi_scenario_with_deg, KordiField, Scenario};
 use windborne::wind::{GriddedField, WindFieldSpec};
@@ -48,18 +48,38 @@ fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
+/// Monte Carlo throughput of the 0° Kordi scenario (per-stage uniform gusts, h = 0.05 s),
+/// summarised without storing outcomes (run under `/usr/bin/time -v` for the peak memory).
+#[derive(Parser, Debug)]
+#[command(name = "throughput")]
+struct Cli {
+    /// Flights, at least 1
+    #[arg(long, default_value_t = 200_000, value_parser = clap::value_parser!(u64).range(1..))]
+    flights: u64,
+    /// Worker threads [default: all cores]
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Flights per SIMD register: 1, 2 or 4 [default: 4 with AVX2, else 2]
+    #[arg(long, value_parser = ["1", "2", "4"])]
+    lanes: Option<String>,
+    /// Master seed
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Mean wind field: paper (uniform, no building), uniform-building, profile, prime-wake,
+    /// grid-wake (the wake tabulated on a CFD-like grid) or grid:FILE (the source building solid)
+    #[arg(long, default_value = "paper")]
+    field: String,
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse(
-        "throughput [--flights N=200000] [--threads T] [--lanes 1|2|4] [--seed S=1] [--field paper|uniform-building|profile|prime-wake|grid-wake|grid:FILE]",
-    );
-    let n: u64 = args.get("flights", 200_000);
-    let seed: u64 = args.get("seed", 1);
-    let sc = scenario(args.raw("field").unwrap_or("paper"))?;
+    let cli = Cli::parse();
+    let (n, seed) = (cli.flights, cli.seed);
+    let sc = scenario(&cli.field)?;
     let mut b = MonteCarlo::builder(sc).flights(n).seed(seed);
-    if let Some(t) = args.opt::<usize>("threads") {
+    if let Some(t) = cli.threads {
         b = b.threads(t);
     }
-    if let Some(l) = args.opt::<usize>("lanes") {
+    if let Some(l) = cli.lanes.map(|l| l.parse::<usize>()).transpose()? {
         b = b.lanes(match l {
             1 => Lanes::One,
             2 => Lanes::Two,

@@ -5,8 +5,9 @@
 
 mod support;
 
+use clap::Parser;
 use std::path::PathBuf;
-use support::{Args, Chart};
+use support::Chart;
 use windborne::aero::AnalyticPlate;
 use windborne::scenario::{interpolated_row_deg, kordi_scenario_deg};
 use windborne::studies::time_step_study;
@@ -15,10 +16,22 @@ fn main() -> std::process::ExitCode {
     support::exit_on_error(run())
 }
 
+/// Deterministic flights at h = 0.005 … 0.1 s against a fine reference step, per direction.
+#[derive(Parser, Debug)]
+#[command(name = "time_step_study")]
+struct Cli {
+    /// Reference time step, s
+    #[arg(long, default_value_t = 0.003)]
+    reference: f64,
+    /// Output folder [default: <cargo target dir>/windborne/time_step_study]
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse("time_step_study [--out DIR] [--reference H]");
-    let out = PathBuf::from(args.raw("out").unwrap_or("target/windborne/time_step_study"));
-    let reference: f64 = args.get("reference", 0.003);
+    let cli = Cli::parse();
+    let reference = cli.reference;
+    let out = cli.out.unwrap_or_else(|| support::default_out("time_step_study"));
     std::fs::create_dir_all(&out)?;
     let steps: Vec<f64> = (1..=20).map(|k| 0.005 * k as f64).collect();
     let colors = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"];

@@ -1,11 +1,10 @@
-//! Helpers shared by the examples: charts (plotters, SVG back end) and a command-line parser.
+//! Helpers shared by the examples: charts (plotters, SVG back end), the output folder, errors.
 //! (Examples only: the library itself neither plots nor parses arguments.)
 #![allow(dead_code)]
 
 pub mod cfd_axes;
 
 use plotters::prelude::*;
-use std::collections::HashMap;
 
 /// Runs an example's body: an error is printed with its `Display` form (not `Debug`) and
 /// the process exits with status 1.
@@ -28,84 +27,6 @@ pub fn default_out(name: &str) -> std::path::PathBuf {
         .and_then(|exe| Some(exe.parent()?.parent()?.parent()?.to_path_buf()))
         .filter(|t| t.is_dir());
     target.unwrap_or_else(|| "target".into()).join("windborne").join(name)
-}
-
-/// Parsed `--key value` / `--flag` arguments.
-pub struct Args {
-    values: HashMap<String, String>,
-}
-
-impl Args {
-    /// Parses `std::env::args()`, printing `help` and exiting on `--help`. Every `--name`
-    /// that `help` mentions is an option; any other is refused (exit code 2), so that a typo
-    /// such as `--flight 10` does not silently run the default.
-    pub fn parse(help: &str) -> Self {
-        let known: Vec<&str> = help
-            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '_'))
-            .filter_map(|t| t.strip_prefix("--"))
-            .filter(|t| !t.is_empty())
-            .collect();
-        let mut values = HashMap::new();
-        let mut it = std::env::args().skip(1).peekable();
-        while let Some(a) = it.next() {
-            if a == "--help" || a == "-h" {
-                println!("{help}");
-                std::process::exit(0);
-            }
-            let Some(key) = a.strip_prefix("--") else {
-                eprintln!("unexpected argument `{a}`\n\n{help}");
-                std::process::exit(2);
-            };
-            if !known.contains(&key) {
-                eprintln!("error: unknown option `--{key}` (see --help)\n\n{help}");
-                std::process::exit(2);
-            }
-            let v = match it.peek() {
-                Some(n) if !n.starts_with("--") => it.next().unwrap(),
-                _ => "true".into(),
-            };
-            values.insert(key.to_string(), v);
-        }
-        Self { values }
-    }
-    /// Value of `--key`, parsed, or `default`.
-    pub fn get<T: std::str::FromStr>(&self, key: &str, default: T) -> T {
-        match self.values.get(key) {
-            None => default,
-            Some(v) => v.parse().unwrap_or_else(|_| {
-                eprintln!("cannot parse --{key} `{v}`");
-                std::process::exit(2)
-            }),
-        }
-    }
-    /// Optional value of `--key`.
-    pub fn opt<T: std::str::FromStr>(&self, key: &str) -> Option<T> {
-        self.values.get(key).map(|v| {
-            v.parse().unwrap_or_else(|_| {
-                eprintln!("cannot parse --{key} `{v}`");
-                std::process::exit(2)
-            })
-        })
-    }
-    /// Raw string of `--key`.
-    pub fn raw(&self, key: &str) -> Option<&str> {
-        self.values.get(key).map(String::as_str)
-    }
-    /// Comma-separated list of numbers, or `default`.
-    pub fn list(&self, key: &str, default: &[f64]) -> Vec<f64> {
-        match self.values.get(key) {
-            None => default.to_vec(),
-            Some(v) => v
-                .split(',')
-                .map(|s| {
-                    s.trim().parse().unwrap_or_else(|_| {
-                        eprintln!("cannot parse --{key} `{v}`");
-                        std::process::exit(2)
-                    })
-                })
-                .collect(),
-        }
-    }
 }
 
 /// A chart with linear axes, drawn with plotters' SVG back end: rounded ticks, a light grid,
@@ -161,9 +82,17 @@ pub fn heat(t: f64) -> String {
     let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 1.0 };
     let (a, mid, b) = ((68.0, 1.0, 84.0), (33.0, 145.0, 140.0), (253.0, 231.0, 37.0));
     let lerp = |p: (f64, f64, f64), q: (f64, f64, f64), s: f64| {
-        ((p.0 + (q.0 - p.0) * s) as u8, (p.1 + (q.1 - p.1) * s) as u8, (p.2 + (q.2 - p.2) * s) as u8)
+        (
+            (p.0 + (q.0 - p.0) * s) as u8,
+            (p.1 + (q.1 - p.1) * s) as u8,
+            (p.2 + (q.2 - p.2) * s) as u8,
+        )
     };
-    let (r, g, bl) = if t < 0.5 { lerp(a, mid, 2.0 * t) } else { lerp(mid, b, 2.0 * t - 1.0) };
+    let (r, g, bl) = if t < 0.5 {
+        lerp(a, mid, 2.0 * t)
+    } else {
+        lerp(mid, b, 2.0 * t - 1.0)
+    };
     format!("rgb({r},{g},{bl})")
 }
 
@@ -190,12 +119,20 @@ impl Chart {
     }
     /// Dots of radius `r` pixels.
     pub fn scatter(&mut self, pts: &[(f64, f64)], color: &str, r: f64) {
-        let pts = pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let pts = pts
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
         self.items.push(Item::Dots(pts, colour(color), r));
     }
     /// A polyline.
     pub fn line(&mut self, pts: &[(f64, f64)], color: &str, width: f64) {
-        let pts = pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let pts = pts
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
         self.items.push(Item::Line(pts, colour(color), width));
     }
     /// Histogram bars of `counts` over equal bins from `lo` to `hi`, scaled as a density.
@@ -262,9 +199,10 @@ impl Chart {
                     let style = c.mix(0.6).filled();
                     chart.draw_series(pts.iter().map(|&p| Circle::new(p, r.round().max(1.0) as i32, style)))
                 }
-                Item::Line(pts, c, w) => {
-                    chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(w.round().max(1.0) as u32)))
-                }
+                Item::Line(pts, c, w) => chart.draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    c.stroke_width(w.round().max(1.0) as u32),
+                )),
                 Item::Bars(bars, c) => chart.draw_series(
                     bars.iter()
                         .map(|&(a, b, h)| Rectangle::new([(a, 0.0), (b, h)], c.mix(0.5).filled())),
@@ -312,7 +250,10 @@ impl Chart {
             bar.draw_series((0..n).map(|k| {
                 let a = lo + (hi - lo) * k as f64 / n as f64;
                 let b = lo + (hi - lo) * (k + 1) as f64 / n as f64;
-                Rectangle::new([(0.0, a), (1.0, b)], colour(&heat((k as f64 + 0.5) / n as f64)).filled())
+                Rectangle::new(
+                    [(0.0, a), (1.0, b)],
+                    colour(&heat((k as f64 + 0.5) / n as f64)).filled(),
+                )
             }))
             .map_err(|x| e(&x))?;
         }

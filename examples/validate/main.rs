@@ -14,9 +14,10 @@ mod llh;
 #[path = "../support/mod.rs"]
 mod support;
 
+use clap::Parser;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use support::{range_of, Args, Chart};
+use support::{range_of, Chart};
 use windborne::aero::AnalyticPlate;
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
@@ -60,17 +61,33 @@ fn set(sc: &mut Scenario, v: &[f64]) -> windborne::Result<()> {
     Ok(())
 }
 
+/// Validation against the Kordi et al. (2010) wind tunnel: cases (a)–(i), written to
+/// VALIDATION.md with its plots in `validation/` beside it.
+#[derive(Parser, Debug)]
+#[command(name = "validate")]
+struct Cli {
+    /// Flights per calibration grid point, at least 10
+    #[arg(long, default_value_t = 500, value_parser = clap::value_parser!(u64).range(10..))]
+    cal_flights: u64,
+    /// Master seed of the calibration (the validation runs use seed + 1)
+    #[arg(long, default_value_t = 2010)]
+    seed: u64,
+    /// Parametric-bootstrap replicates of the KS tests
+    #[arg(long, default_value_t = 500)]
+    bootstrap: usize,
+    /// The report file (its plots go to `validation/` in the same folder)
+    #[arg(long, default_value = "VALIDATION.md")]
+    out: PathBuf,
+}
+
 fn main() -> std::process::ExitCode {
     support::exit_on_error(validate())
 }
 
 fn validate() -> Result<(), Box<dyn std::error::Error>> {
-    let args =
-        Args::parse("validate [--cal-flights N=500] [--seed S=2010] [--bootstrap B=500] [--out FILE=VALIDATION.md]");
-    let cal_flights: u64 = args.get("cal-flights", 500);
-    let seed: u64 = args.get("seed", 2010);
-    let boot: usize = args.get("bootstrap", 500);
-    let out = PathBuf::from(args.raw("out").unwrap_or("VALIDATION.md"));
+    let cli = Cli::parse();
+    let (cal_flights, seed, boot) = (cli.cal_flights, cli.seed, cli.bootstrap);
+    let out = cli.out;
     let fig_dir = out.parent().unwrap_or(Path::new(".")).join("validation");
     std::fs::create_dir_all(&fig_dir)?;
     let started = std::time::Instant::now();
