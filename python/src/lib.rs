@@ -1,0 +1,281 @@
+//! Python bindings of windborne: the native module `windborne._windborne`.
+//!
+//! The interface is deliberately small and serde-based: scenarios, summaries and risk counts
+//! cross the boundary as JSON strings (the crate's serde forms), trajectories and outcomes as
+//! flat lists that the Python layer (`windborne/__init__.py`) turns into numpy arrays. Every
+//! flight is flown in Rust with the GIL released; errors become `windborne.WindborneError`
+//! with the crate's `Display` message.
+
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use std::sync::Arc;
+use windborne::montecarlo::{MonteCarlo, Summary};
+use windborne::risk::{RiskCounts, RiskLevels, Target};
+use windborne::scenario::{kordi_paper_scenario_deg, kordi_scenario_with_deg, KordiField, Scenario};
+
+create_exception!(
+    _windborne,
+    WindborneError,
+    PyValueError,
+    "An error of the windborne crate (its message)."
+);
+
+fn err(e: impl std::fmt::Display) -> PyErr {
+    WindborneError::new_err(e.to_string())
+}
+
+fn scenario(json: &str) -> PyResult<Scenario> {
+    let sc: Scenario = serde_json::from_str(json).map_err(|e| err(format!("scenario JSON: {e}")))?;
+    sc.validate().map_err(err)?;
+    Ok(sc)
+}
+
+fn to_json<T: serde::Serialize>(v: &T) -> PyResult<String> {
+    serde_json::to_string(v).map_err(err)
+}
+
+/// The Kordi et al. (2010) preset for `direction_deg`: `field` one of uniform, profile,
+/// prime-wake, cfd; `building` the source building as a solid; `paper=True` the paper's case
+/// (uniform wind, no building). Returns the scenario as JSON.
+#[pyfunction]
+#[pyo3(signature = (direction_deg, field = "uniform", building = true, paper = false))]
+fn kordi_scenario(direction_deg: f64, field: &str, building: bool, paper: bool) -> PyResult<String> {
+    let sc = if paper {
+        kordi_paper_scenario_deg(direction_deg).map_err(err)?
+    } else {
+        let f = KordiField::from_name(field)
+            .ok_or_else(|| err(format!("unknown field `{field}` (uniform, profile, prime-wake, cfd)")))?;
+        kordi_scenario_with_deg(direction_deg, f, building).map_err(err)?
+    };
+    to_json(&sc)
+}
+
+/// Checks a scenario (JSON) and returns it normalised (serialised again).
+#[pyfunction]
+fn check_scenario(json: &str) -> PyResult<String> {
+    to_json(&scenario(json)?)
+}
+
+/// Flight `index` of the Monte Carlo run with master seed `seed`, alone: its trajectory as flat
+/// lists (t; position, velocity, angular velocity ×3; quaternion w, x, y, z ×4) and the impact.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, seed = 0, index = 0))]
+fn fly(py: Python<'_>, scenario_json: &str, seed: u64, index: u64) -> PyResult<PyObject> {
+    let sc = scenario(scenario_json)?;
+    let mut sim = sc
+        .flight(windborne::aero::AnalyticPlate::default(), seed, index)
+        .map_err(err)?;
+    let wind_speed = sim.mean_wind().reference_speed;
+    let (mut t, mut p, mut v, mut q, mut w) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let impact = py
+        .allow_threads(|| {
+            sim.run_observed(|time, s| {
+                t.push(time);
+                p.extend(s.position.to_array());
+                v.extend(s.velocity.to_array());
+                let o = s.canonicalized().orientation;
+                q.extend([o.w, o.x, o.y, o.z]);
+                w.extend(s.angular_velocity.to_array());
+            })
+        })
+        .map_err(err)?;
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("t", t)?;
+    d.set_item("position", p)?;
+    d.set_item("velocity", v)?;
+    d.set_item("quaternion", q)?;
+    d.set_item("angular_velocity", w)?;
+    d.set_item("wind_speed", wind_speed)?;
+    d.set_item("impact", to_json(&impact)?)?;
+    Ok(d.into_any().unbind())
+}
+
+/// A Monte Carlo engine from a scenario, flights, seed, chunk size, threads and an optional
+/// progress callback `f(done, total)` (called with the GIL taken).
+fn engine(
+    sc: Scenario,
+    flights: u64,
+    seed: u64,
+    chunk_size: Option<u64>,
+    threads: Option<usize>,
+    progress: Option<PyObject>,
+) -> PyResult<MonteCarlo> {
+    let mut b = MonteCarlo::builder(sc).flights(flights).seed(seed);
+    if let Some(c) = chunk_size {
+        b = b.chunk_size(c);
+    }
+    if let Some(t) = threads {
+        b = b.threads(t);
+    }
+    if let Some(cb) = progress {
+        let cb = Arc::new(cb);
+        b = b.progress(move |done, total| {
+            Python::with_gil(|py| {
+                if let Err(e) = cb.call1(py, (done, total)) {
+                    e.print(py);
+                }
+            })
+        });
+    }
+    b.build().map_err(err)
+}
+
+/// The summary (JSON) of flights `start .. end` of the scenario's run with `seed`.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, start, end, seed = 0, chunk_size = None, threads = None, progress = None))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
+fn run_summary(
+    py: Python<'_>,
+    scenario_json: &str,
+    start: u64,
+    end: u64,
+    seed: u64,
+    chunk_size: Option<u64>,
+    threads: Option<usize>,
+    progress: Option<PyObject>,
+) -> PyResult<String> {
+    let mc = engine(
+        scenario(scenario_json)?,
+        end.max(1),
+        seed,
+        chunk_size,
+        threads,
+        progress,
+    )?;
+    let s = py.allow_threads(|| mc.run_range(start..end)).map_err(err)?;
+    to_json(&s)
+}
+
+/// Every outcome of flights `start .. end` as flat lists, with the summary (JSON).
+#[pyfunction]
+#[pyo3(signature = (scenario_json, start, end, seed = 0, chunk_size = None, threads = None, progress = None))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
+fn run_outcomes(
+    py: Python<'_>,
+    scenario_json: &str,
+    start: u64,
+    end: u64,
+    seed: u64,
+    chunk_size: Option<u64>,
+    threads: Option<usize>,
+    progress: Option<PyObject>,
+) -> PyResult<PyObject> {
+    let mc = engine(
+        scenario(scenario_json)?,
+        end.max(1),
+        seed,
+        chunk_size,
+        threads,
+        progress,
+    )?;
+    let run = py.allow_threads(|| mc.run_outcomes(start..end)).map_err(err)?;
+    let o = &run.outcomes;
+    let col = |f: &dyn Fn(&windborne::montecarlo::FlightOutcome) -> f64| o.iter().map(f).collect::<Vec<f64>>();
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("index", o.iter().map(|x| x.index).collect::<Vec<u64>>())?;
+    d.set_item("wind_speed", col(&|x| x.wind_speed))?;
+    d.set_item("flight_time", col(&|x| x.flight_time))?;
+    d.set_item("x", col(&|x| x.landing.x))?;
+    d.set_item("y", col(&|x| x.landing.y))?;
+    d.set_item("z", col(&|x| x.landing.z))?;
+    d.set_item("v_mag", col(&|x| x.v_mag))?;
+    d.set_item("v_x", col(&|x| x.v_x))?;
+    d.set_item("momentum", col(&|x| x.momentum))?;
+    d.set_item("kinetic_energy", col(&|x| x.kinetic_energy.total()))?;
+    d.set_item(
+        "on_building",
+        o.iter().map(|x| !x.surface.is_ground()).collect::<Vec<bool>>(),
+    )?;
+    d.set_item("failures", to_json(&run.failures)?)?;
+    d.set_item("summary", to_json(&run.summary)?)?;
+    Ok(d.into_any().unbind())
+}
+
+/// The summary and the streamed risk counts (both JSON) of flights `start .. end`.
+#[pyfunction]
+#[pyo3(signature = (scenario_json, start, end, momentum_levels, energy_levels, seed = 0, chunk_size = None, threads = None))]
+#[allow(clippy::too_many_arguments)]
+fn run_risk(
+    py: Python<'_>,
+    scenario_json: &str,
+    start: u64,
+    end: u64,
+    momentum_levels: Vec<f64>,
+    energy_levels: Vec<f64>,
+    seed: u64,
+    chunk_size: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<(String, String)> {
+    let mc = engine(scenario(scenario_json)?, end.max(1), seed, chunk_size, threads, None)?;
+    let levels = RiskLevels {
+        momentum: momentum_levels,
+        energy: energy_levels,
+    };
+    let (s, r) = py.allow_threads(|| mc.run_risk(start..end, &levels)).map_err(err)?;
+    Ok((to_json(&s)?, to_json(&r)?))
+}
+
+/// Merges contiguous shard summaries (JSON, in index order) into one (JSON).
+#[pyfunction]
+fn merge_summaries(parts: Vec<String>) -> PyResult<String> {
+    let mut it = parts.iter().map(|p| serde_json::from_str::<Summary>(p).map_err(err));
+    let mut all = it.next().ok_or_else(|| err("no summaries to merge"))??;
+    for p in it {
+        all = all.merge(p?).map_err(err)?;
+    }
+    to_json(&all)
+}
+
+/// The finished statistics (JSON) of a summary (JSON).
+#[pyfunction]
+fn summary_totals(summary_json: &str) -> PyResult<String> {
+    let s: Summary = serde_json::from_str(summary_json).map_err(err)?;
+    to_json(&s.totals())
+}
+
+/// Merges risk counts (JSON) of any shards into one (JSON).
+#[pyfunction]
+fn merge_risk(parts: Vec<String>) -> PyResult<String> {
+    let mut it = parts.iter().map(|p| serde_json::from_str::<RiskCounts>(p).map_err(err));
+    let mut all = it.next().ok_or_else(|| err("no risk counts to merge"))??;
+    for p in it {
+        all = all.merge(&p?).map_err(err)?;
+    }
+    to_json(&all)
+}
+
+/// Hit probability and exceedance curves (JSON) of target `kind` ("building" or "facade")
+/// number `index` from risk counts (JSON).
+#[pyfunction]
+fn risk_report(risk_json: &str, kind: &str, index: usize) -> PyResult<String> {
+    let r: RiskCounts = serde_json::from_str(risk_json).map_err(err)?;
+    let target = match kind {
+        "building" => Target::Building(index),
+        "facade" => Target::Facade(index),
+        other => return Err(err(format!("unknown target kind `{other}` (building, facade)"))),
+    };
+    let report = serde_json::json!({
+        "hit": r.hit(target).map_err(err)?,
+        "momentum": r.momentum_exceedance(target).map_err(err)?,
+        "energy": r.energy_exceedance(target).map_err(err)?,
+    });
+    Ok(report.to_string())
+}
+
+/// The native module.
+#[pymodule]
+fn _windborne(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("WindborneError", m.py().get_type::<WindborneError>())?;
+    m.add_function(wrap_pyfunction!(kordi_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(check_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(fly, m)?)?;
+    m.add_function(wrap_pyfunction!(run_summary, m)?)?;
+    m.add_function(wrap_pyfunction!(run_outcomes, m)?)?;
+    m.add_function(wrap_pyfunction!(run_risk, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_summaries, m)?)?;
+    m.add_function(wrap_pyfunction!(summary_totals, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_risk, m)?)?;
+    m.add_function(wrap_pyfunction!(risk_report, m)?)?;
+    Ok(())
+}

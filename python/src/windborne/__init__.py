@@ -1,0 +1,216 @@
+"""windborne: flight of wind-borne roof panels (6-DoF plate model, bit-reproducible Monte Carlo).
+
+The flights are flown by the Rust crate ``windborne`` (through PyO3), with the GIL released.
+Scenarios are plain dicts in the crate's serde form (``kordi_scenario`` gives the presets);
+summaries and risk counts are objects around the crate's serialised forms and merge exactly
+across shards. Every result is reproducible from the seed, whatever the thread count.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+import numpy as np
+
+from . import _windborne as _native
+
+WindborneError = _native.WindborneError
+
+__all__ = [
+    "WindborneError",
+    "kordi_scenario",
+    "check_scenario",
+    "fly",
+    "Flight",
+    "Summary",
+    "RiskCounts",
+    "run_summary",
+    "run_outcomes",
+    "run_risk",
+    "merge_summaries",
+    "DEFAULT_CHUNK_SIZE",
+]
+
+#: The engine's default reduction chunk (flights); shards cut at multiples of it merge to the
+#: whole run bit for bit.
+DEFAULT_CHUNK_SIZE = 1024
+
+
+def _js(scenario: Dict[str, Any]) -> str:
+    return json.dumps(scenario)
+
+
+def kordi_scenario(direction_deg: float, field: str = "uniform", building: bool = True, paper: bool = False) -> Dict[str, Any]:
+    """The Kordi et al. (2010) roof-panel preset for a wind direction in degrees.
+
+    ``field``: "uniform" (the paper's wind), "profile", "prime-wake" or "cfd" (the committed
+    CFD flow, for 0, 15, 30, 45 and 60 degrees); ``building``: the source building as a solid;
+    ``paper=True``: the paper's own case (uniform wind, no building). Returns the scenario dict.
+    """
+    return json.loads(_native.kordi_scenario(float(direction_deg), field, building, paper))
+
+
+def check_scenario(scenario: Dict[str, Any]) -> Dict[str, Any]:
+    """Validates a scenario dict (raising ``WindborneError`` naming the bad parameter) and
+    returns it in normal form."""
+    return json.loads(_native.check_scenario(_js(scenario)))
+
+
+@dataclass
+class Flight:
+    """One flight: time (s, n), position and velocity (m, m/s, n x 3), quaternion (w, x, y, z;
+    n x 4), body angular velocity (rad/s, n x 3), its V_H (m/s) and the impact report."""
+
+    t: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    quaternion: np.ndarray
+    angular_velocity: np.ndarray
+    wind_speed: float
+    impact: Dict[str, Any]
+
+
+def fly(scenario: Dict[str, Any], seed: int = 0, index: int = 0) -> Flight:
+    """Flight ``index`` of the Monte Carlo run of ``scenario`` with master seed ``seed``,
+    flown alone (it lands where that run's flight lands, bit for bit)."""
+    d = _native.fly(_js(scenario), seed, index)
+    vec = lambda k, n: np.asarray(d[k], dtype=float).reshape(-1, n)  # noqa: E731
+    return Flight(
+        t=np.asarray(d["t"], dtype=float),
+        position=vec("position", 3),
+        velocity=vec("velocity", 3),
+        quaternion=vec("quaternion", 4),
+        angular_velocity=vec("angular_velocity", 3),
+        wind_speed=d["wind_speed"],
+        impact=json.loads(d["impact"]),
+    )
+
+
+class Summary:
+    """A streaming summary of a run or shard (the crate's ``Summary``): chunk statistics that
+    merge exactly across contiguous shards. ``totals()`` gives the finished statistics."""
+
+    def __init__(self, json_text: str):
+        self.json = json_text
+
+    def totals(self) -> Dict[str, Any]:
+        """Counts and mean, std, standard error, skewness, kurtosis, COV, min, max of landing x
+        and z, flight time, V_mag, V_x and V_H (ground landings; building contacts apart)."""
+        return json.loads(_native.summary_totals(self.json))
+
+    def merge(self, *others: "Summary") -> "Summary":
+        """This shard followed by the next ones (contiguous, same chunk size)."""
+        return merge_summaries([self, *others])
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Summary) and json.loads(self.json) == json.loads(other.json)
+
+    def __repr__(self) -> str:
+        t = self.totals()["tally"]
+        return f"Summary(flights={t['flights']}, landed={t['landed']})"
+
+
+def merge_summaries(parts: Sequence[Summary]) -> Summary:
+    """Contiguous shard summaries, in index order, merged into one."""
+    return Summary(_native.merge_summaries([p.json for p in parts]))
+
+
+def _progress(progress: Any) -> Optional[Callable[[int, int], None]]:
+    """A callback f(done, total) from a callable or a tqdm-like bar (with ``update``)."""
+    if progress is None:
+        return None
+    if hasattr(progress, "update"):
+        bar = progress
+        state = {"done": 0}
+
+        def cb(done: int, total: int) -> None:
+            if getattr(bar, "total", None) is None:
+                bar.total = total
+            bar.update(done - state["done"])
+            state["done"] = done
+
+        return cb
+    return progress
+
+
+def run_summary(
+    scenario: Dict[str, Any],
+    flights: int,
+    seed: int = 0,
+    start: int = 0,
+    threads: Optional[int] = None,
+    chunk_size: Optional[int] = None,
+    progress: Any = None,
+) -> Summary:
+    """The summary of flights ``start .. start + flights`` (no outcome stored). ``progress``:
+    a callable f(done, total) or a tqdm bar. The GIL is released while the flights fly."""
+    return Summary(_native.run_summary(_js(scenario), start, start + flights, seed, chunk_size, threads, _progress(progress)))
+
+
+def run_outcomes(
+    scenario: Dict[str, Any],
+    flights: int,
+    seed: int = 0,
+    start: int = 0,
+    threads: Optional[int] = None,
+    chunk_size: Optional[int] = None,
+    progress: Any = None,
+    dataframe: bool = False,
+) -> Dict[str, Any]:
+    """Every landed flight's outcome as numpy arrays (index, wind_speed, flight_time, x, y, z,
+    v_mag, v_x, momentum, kinetic_energy, on_building), with "failures" (list of dicts) and
+    "summary" (a ``Summary``). ``dataframe=True`` returns the arrays as a pandas DataFrame
+    (pandas must be installed) in "outcomes" instead."""
+    d = _native.run_outcomes(_js(scenario), start, start + flights, seed, chunk_size, threads, _progress(progress))
+    out: Dict[str, Any] = {}
+    for k, v in d.items():
+        if k in ("failures", "summary"):
+            continue
+        dtype = np.uint64 if k == "index" else (bool if k == "on_building" else float)
+        out[k] = np.asarray(v, dtype=dtype)
+    if dataframe:
+        import pandas as pd  # optional dependency
+
+        out = {"outcomes": pd.DataFrame(out)}
+    out["failures"] = json.loads(d["failures"])
+    out["summary"] = Summary(d["summary"])
+    return out
+
+
+class RiskCounts:
+    """Streamed hit and exceedance counts per target (the crate's ``RiskCounts``); any shards
+    merge exactly."""
+
+    def __init__(self, json_text: str):
+        self.json = json_text
+
+    def merge(self, *others: "RiskCounts") -> "RiskCounts":
+        return RiskCounts(_native.merge_risk([self.json, *[o.json for o in others]]))
+
+    def report(self, kind: str, index: int) -> Dict[str, Any]:
+        """Hit probability (with its 95 % Wilson interval) and the momentum and energy
+        exceedance curves of target ``kind`` ("building" or "facade") number ``index``."""
+        return json.loads(_native.risk_report(self.json, kind, index))
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, RiskCounts) and json.loads(self.json) == json.loads(other.json)
+
+
+def run_risk(
+    scenario: Dict[str, Any],
+    flights: int,
+    momentum_levels: Sequence[float],
+    energy_levels: Sequence[float],
+    seed: int = 0,
+    start: int = 0,
+    threads: Optional[int] = None,
+    chunk_size: Optional[int] = None,
+) -> "tuple[Summary, RiskCounts]":
+    """Summary and streamed risk counts of flights ``start .. start + flights`` at the given
+    momentum (kg m/s) and energy (J) levels, for every building and facade of the scenario."""
+    s, r = _native.run_risk(
+        _js(scenario), start, start + flights, list(map(float, momentum_levels)), list(map(float, energy_levels)), seed, chunk_size, threads
+    )
+    return Summary(s), RiskCounts(r)

@@ -1,0 +1,83 @@
+"""Monte Carlo runs split into chunk-aligned shards on a Dask cluster (dask.distributed).
+
+Each shard is flights ``[a, b)`` of the same run (same scenario and seed); shard boundaries are
+multiples of the chunk size, so the merged summary is bit-identical to one run in one process.
+The same code runs on a ``LocalCluster``, on Slurm or PBS through dask-jobqueue
+(``SLURMCluster(...)``, ``PBSCluster(...)``) or on Kubernetes (dask-kubernetes): only the
+``Client`` changes. Workers need the ``windborne`` package installed (and, for a scenario with a
+CFD field, the repository's ``data/cfd`` at the path the package was built from).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional, Tuple
+
+from . import DEFAULT_CHUNK_SIZE, RiskCounts, Summary, merge_summaries, run_risk, run_summary
+
+
+def shards(flights: int, count: int, chunk_size: int = DEFAULT_CHUNK_SIZE) -> List[Tuple[int, int]]:
+    """``count`` (or fewer) contiguous ranges covering ``0 .. flights``, cut at multiples of
+    ``chunk_size`` (the last one may be shorter)."""
+    if flights < 1 or count < 1 or chunk_size < 1:
+        raise ValueError("flights, count and chunk_size must be >= 1")
+    chunks = -(-flights // chunk_size)
+    per = -(-chunks // count)
+    out = []
+    for k in range(0, chunks, per):
+        a = k * chunk_size
+        b = min((k + per) * chunk_size, flights)
+        out.append((a, b))
+    return out
+
+
+def _shard(scenario: Dict[str, Any], a: int, b: int, seed: int, chunk_size: int, threads: Optional[int]) -> str:
+    return run_summary(scenario, b - a, seed=seed, start=a, chunk_size=chunk_size, threads=threads).json
+
+
+def run_distributed(
+    client: Any,
+    scenario: Dict[str, Any],
+    flights: int,
+    seed: int = 0,
+    shard_count: Optional[int] = None,
+    chunk_size: int = DEFAULT_CHUNK_SIZE,
+    threads_per_shard: Optional[int] = 1,
+) -> Summary:
+    """The summary of ``flights`` flights of ``scenario`` with ``seed``, flown in chunk-aligned
+    shards on ``client``'s workers and merged in index order (bit-identical to one process).
+    ``shard_count`` defaults to the number of worker threads."""
+    if shard_count is None:
+        shard_count = max(1, sum(client.nthreads().values()))
+    parts = shards(flights, shard_count, chunk_size)
+    futures = [client.submit(_shard, scenario, a, b, seed, chunk_size, threads_per_shard, pure=False) for a, b in parts]
+    return merge_summaries([Summary(j) for j in client.gather(futures)])
+
+
+def _risk_shard(scenario, a, b, m, e, seed, chunk_size, threads):
+    s, r = run_risk(scenario, b - a, m, e, seed=seed, start=a, chunk_size=chunk_size, threads=threads)
+    return s.json, r.json
+
+
+def run_risk_distributed(
+    client: Any,
+    scenario: Dict[str, Any],
+    flights: int,
+    momentum_levels,
+    energy_levels,
+    seed: int = 0,
+    shard_count: Optional[int] = None,
+    chunk_size: int = DEFAULT_CHUNK_SIZE,
+    threads_per_shard: Optional[int] = 1,
+) -> Tuple[Summary, RiskCounts]:
+    """``run_distributed`` with the streamed risk counts (merged exactly) beside the summary."""
+    if shard_count is None:
+        shard_count = max(1, sum(client.nthreads().values()))
+    parts = shards(flights, shard_count, chunk_size)
+    futures = [
+        client.submit(_risk_shard, scenario, a, b, list(momentum_levels), list(energy_levels), seed, chunk_size, threads_per_shard, pure=False)
+        for a, b in parts
+    ]
+    results = client.gather(futures)
+    summary = merge_summaries([Summary(s) for s, _ in results])
+    risk = RiskCounts(results[0][1]).merge(*[RiskCounts(r) for _, r in results[1:]])
+    return summary, risk

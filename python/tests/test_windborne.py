@@ -1,0 +1,113 @@
+"""Tests of the Python package: presets, errors, single flights, Monte Carlo shards, progress,
+risk counts, and a Dask LocalCluster run bit-identical to one process."""
+
+import io
+import json
+
+import numpy as np
+import pytest
+
+import windborne as w
+
+
+def paper(direction=0.0):
+    return w.kordi_scenario(direction, paper=True)
+
+
+def test_presets_and_scenarios_round_trip():
+    sc = w.kordi_scenario(30.0)
+    assert sc["buildings"] and sc["wind_field"] == "Uniform"
+    assert w.check_scenario(sc) == sc
+    assert not paper()["buildings"]
+    # the serde form is plain JSON: a modified dict is a new scenario
+    sc["time_step"] = 0.01
+    assert w.check_scenario(sc)["time_step"] == 0.01
+
+
+def test_errors_are_python_exceptions_with_the_crates_messages():
+    sc = paper()
+    sc["time_step"] = -1.0
+    with pytest.raises(w.WindborneError, match="time_step"):
+        w.check_scenario(sc)
+    with pytest.raises(w.WindborneError, match="unknown field"):
+        w.kordi_scenario(0.0, field="tornado")
+    bad = paper()
+    bad["buildng"] = []  # a typo is refused, not ignored
+    with pytest.raises(w.WindborneError, match="buildng"):
+        w.check_scenario(bad)
+    assert issubclass(w.WindborneError, ValueError)
+    with pytest.raises(w.WindborneError, match="range of flight indices must be non-empty"):
+        w.run_summary(paper(), 0)
+
+
+def test_a_flight_alone_is_the_runs_flight_bit_for_bit():
+    sc = paper(15.0)
+    run = w.run_outcomes(sc, 40, seed=3)
+    assert len(run["x"]) == 40 and run["summary"].totals()["tally"]["flights"] == 40
+    for k in (0, 17, 39):
+        f = w.fly(sc, seed=3, index=int(run["index"][k]))
+        assert f.wind_speed == run["wind_speed"][k]
+        assert f.impact["contact"]["position"][0] == run["x"][k]
+        assert f.position.shape == (len(f.t), 3) and f.quaternion.shape == (len(f.t), 4)
+        # unit quaternions, time increasing, the flight starts on the roof and ends lower
+        assert np.allclose(np.linalg.norm(f.quaternion, axis=1), 1.0)
+        assert np.all(np.diff(f.t) > 0) and f.position[0, 1] > f.position[-1, 1]
+
+
+def test_shards_merge_to_the_whole_run_and_threads_do_not_matter():
+    sc = paper()
+    whole = w.run_summary(sc, 4096, seed=11, threads=2)
+    parts = [w.run_summary(sc, 1024, seed=11, start=a, threads=1) for a in range(0, 4096, 1024)]
+    assert w.merge_summaries(parts) == whole
+    assert parts[0].merge(*parts[1:]) == whole
+    t = whole.totals()
+    assert t["tally"]["landed"] == 4096 and 50 < t["landing_x"]["mean"] < 120
+
+
+def test_progress_reaches_the_total_from_a_callback_and_a_tqdm_bar():
+    seen = []
+    w.run_summary(paper(), 20000, seed=1, progress=lambda done, total: seen.append((done, total)))
+    assert seen and seen[-1] == (20000, 20000)
+    assert all(b[0] > a[0] for a, b in zip(seen, seen[1:]))
+    tqdm = pytest.importorskip("tqdm")
+    bar = tqdm.tqdm(total=20000, file=io.StringIO())
+    w.run_summary(paper(), 20000, seed=1, progress=bar)
+    assert bar.n == 20000
+
+
+def test_outcomes_as_a_dataframe_when_pandas_is_there():
+    pd = pytest.importorskip("pandas")
+    d = w.run_outcomes(paper(), 100, seed=2, dataframe=True)
+    assert isinstance(d["outcomes"], pd.DataFrame) and len(d["outcomes"]) == 100
+
+
+def test_streamed_risk_counts_merge_and_report():
+    sc = w.kordi_scenario(0.0, field="cfd")
+    levels = ([0.0, 200.0, 600.0], [0.0, 5000.0])
+    s, r = w.run_risk(sc, 2000, *levels, seed=5)
+    s1, r1 = w.run_risk(sc, 700, *levels, seed=5)
+    s2, r2 = w.run_risk(sc, 1300, *levels, seed=5, start=700)
+    assert r1.merge(r2) == r
+    rep = r.report("building", 0)
+    hits = rep["hit"]["hits"]
+    assert hits > 0 and rep["hit"]["flights"] == 2000
+    assert rep["momentum"][0]["per_flight"] == hits / 2000
+    with pytest.raises(w.WindborneError, match="target"):
+        r.report("building", 3)
+
+
+def test_dask_local_cluster_is_bit_identical_to_one_process():
+    distributed = pytest.importorskip("distributed")
+    from windborne.dask import run_distributed, run_risk_distributed, shards
+
+    assert shards(5000, 2) == [(0, 3072), (3072, 5000)]
+    sc = paper(30.0)
+    one = w.run_summary(sc, 6000, seed=21)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            merged = run_distributed(client, sc, 6000, seed=21)
+            s, r = run_risk_distributed(client, w.kordi_scenario(0.0), 3000, [100.0], [1000.0], seed=4)
+    assert merged == one
+    assert json.loads(merged.json) == json.loads(one.json)
+    s1, r1 = w.run_risk(w.kordi_scenario(0.0), 3000, [100.0], [1000.0], seed=4)
+    assert s == s1 and r == r1
