@@ -111,3 +111,27 @@ def test_dask_local_cluster_is_bit_identical_to_one_process():
     assert json.loads(merged.json) == json.loads(one.json)
     s1, r1 = w.run_risk(w.kordi_scenario(0.0), 3000, [100.0], [1000.0], seed=4)
     assert s == s1 and r == r1
+
+
+def test_plates_and_buildings_are_dicts_of_the_serde_form():
+    sc = paper()
+    # a wall 32 m downwind, taller and wider than any flight: every panel hits it
+    sc["buildings"] = [
+        {"centre": [32.0, 0.0, 0.0], "width": 4.0, "length": 2000.0, "heading": 0.0, "eave_height": 500.0, "ridge_height": 500.0}
+    ]
+    run = w.run_outcomes(sc, 50, seed=1)
+    assert run["on_building"].all() and np.allclose(run["x"], 30.0, atol=0.01)
+    # a plate twice as heavy, same size, flies less far in the same winds
+    heavy = paper()
+    heavy["plate"] = dict(heavy["plate"], mass=2 * heavy["plate"]["mass"])
+    light_x = w.run_summary(paper(), 200, seed=3).totals()["landing_x"]["mean"]
+    heavy_x = w.run_summary(heavy, 200, seed=3).totals()["landing_x"]["mean"]
+    assert heavy_x < 0.9 * light_x  # measured: 62.7 m against 76.0 m
+    thick = paper()
+    thick["plate"] = dict(thick["plate"], l_x=1.0)  # thickness not the smallest dimension
+    with pytest.raises(w.WindborneError, match="l_x"):
+        w.check_scenario(thick)
+    bad = paper()
+    bad["buildings"] = [dict(sc["buildings"][0], ridge_height=1.0)]
+    with pytest.raises(w.WindborneError, match="ridge_height"):
+        w.check_scenario(bad)
