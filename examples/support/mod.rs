@@ -50,6 +50,13 @@ enum Item {
     Outline(Vec<(f64, f64)>, RGBColor),
 }
 
+/// A tick label: the value rounded to 9 decimals, printed without trailing zeros (plotters'
+/// tick values carry rounding noise such as 0.30000000000000004).
+fn tick(v: f64) -> String {
+    let r = (v * 1e9).round() / 1e9;
+    format!("{}", if r == 0.0 { 0.0 } else { r })
+}
+
 /// A colour from "#rgb", "#rrggbb", "rgb(r,g,b)", "black" or "white" (grey otherwise).
 fn colour(c: &str) -> RGBColor {
     let hex = |h: &str| u8::from_str_radix(h, 16).unwrap_or(128);
@@ -190,6 +197,8 @@ impl Chart {
             .configure_mesh()
             .x_desc(self.xlabel.as_str())
             .y_desc(self.ylabel.as_str())
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|x| e(&x))?;
@@ -244,6 +253,8 @@ impl Chart {
                 .disable_x_mesh()
                 .disable_y_mesh()
                 .disable_x_axis()
+                .y_label_style(("sans-serif", 11))
+                .y_label_formatter(&|v| tick(*v))
                 .draw()
                 .map_err(|x| e(&x))?;
             let n = 64;
