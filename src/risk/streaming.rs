@@ -59,7 +59,7 @@ pub struct TargetCounts {
     pub momentum_above: Vec<u64>,
     /// Per energy level: hits with energy above it.
     pub energy_above: Vec<u64>,
-    /// Hits per face, in the order of [`Face`]'s variants (buildings; zeros for facades).
+    /// Hits per face, in the order of [`Face::ALL`] (buildings; zeros for facades).
     pub faces: [u64; 6],
 }
 
@@ -79,15 +79,6 @@ pub struct RiskCounts {
 /// What one flight contributes: its building contact and its first inbound pass through each
 /// facade, as (target position in [`RiskCounts::targets`], face, momentum, energy).
 pub(crate) struct RiskFlight(Vec<(usize, Option<Face>, f64, f64)>);
-
-const FACE_ORDER: [Face; 6] = [
-    Face::WallMinusU,
-    Face::WallPlusU,
-    Face::WallMinusW,
-    Face::WallPlusW,
-    Face::RoofMinusU,
-    Face::RoofPlusU,
-];
 
 impl RiskCounts {
     fn new(buildings: usize, facades: usize, levels: RiskLevels) -> Self {
@@ -121,7 +112,7 @@ impl RiskCounts {
                 *n += u64::from(energy > l);
             }
             if let Some(f) = face {
-                t.faces[FACE_ORDER.iter().position(|&g| g == f).expect("every face is listed")] += 1;
+                t.faces[Face::ALL.iter().position(|&g| g == f).expect("every face is listed")] += 1;
             }
         }
     }
@@ -217,7 +208,7 @@ impl RiskCounts {
     /// As [`of`](Self::of).
     pub fn face_counts(&self, target: Target) -> Result<Vec<(Face, u64)>> {
         let t = self.of(target)?;
-        Ok(FACE_ORDER
+        Ok(Face::ALL
             .iter()
             .zip(t.faces)
             .filter(|(_, n)| *n > 0)

@@ -24,14 +24,18 @@ pub enum Face {
     RoofPlusU,
 }
 
-const FACES: [Face; 6] = [
-    Face::WallMinusU,
-    Face::WallPlusU,
-    Face::WallMinusW,
-    Face::WallPlusW,
-    Face::RoofMinusU,
-    Face::RoofPlusU,
-];
+impl Face {
+    /// Every face, in the order of the variants (the order of a building's first six planes
+    /// and of [`TargetCounts::faces`](crate::risk::TargetCounts::faces)).
+    pub const ALL: [Face; 6] = [
+        Face::WallMinusU,
+        Face::WallPlusU,
+        Face::WallMinusW,
+        Face::WallPlusW,
+        Face::RoofMinusU,
+        Face::RoofPlusU,
+    ];
+}
 
 /// A building: rectangular footprint (`width` across the ridge, `length` along it) centred at
 /// `centre` (x, base height, z), turned by `heading` about the vertical with the rotation
@@ -44,12 +48,8 @@ const FACES: [Face; 6] = [
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "BuildingSpec", into = "BuildingSpec"))]
 pub struct Building {
-    centre: DVec3,
-    width: f64,
-    length: f64,
-    heading: f64,
-    eave_height: f64,
-    ridge_height: f64,
+    /// The dimensions it was built from.
+    spec: BuildingSpec,
     planes: [(DVec3, f64); 7],
     bounds: (DVec3, DVec3),
     /// `(-heading).sin_cos()`, for [`to_local`](Self::to_local) (called per RK4 stage by the
@@ -140,12 +140,7 @@ impl Building {
             });
         }
         let mut b = Self {
-            centre,
-            width,
-            length,
-            heading,
-            eave_height,
-            ridge_height,
+            spec,
             planes: [(DVec3::ZERO, 0.0); 7],
             bounds: (DVec3::ZERO, DVec3::ZERO),
             to_local_turn: (-heading).sin_cos(),
@@ -171,14 +166,7 @@ impl Building {
 
     /// The dimensions it was built from.
     pub fn spec(&self) -> BuildingSpec {
-        BuildingSpec {
-            centre: self.centre,
-            width: self.width,
-            length: self.length,
-            heading: self.heading,
-            eave_height: self.eave_height,
-            ridge_height: self.ridge_height,
-        }
+        self.spec
     }
 
     /// The same building moved so that its footprint centre is at (x, z) and its base at y.
@@ -191,16 +179,16 @@ impl Building {
     }
 
     fn prepare(&mut self) {
-        let (hw, hl) = (0.5 * self.width, 0.5 * self.length);
-        let rise = self.ridge_height - self.eave_height;
-        let to_global = |v: DVec3| rotate_y(v, self.heading);
-        let c = self.centre;
+        let (hw, hl) = (0.5 * self.spec.width, 0.5 * self.spec.length);
+        let rise = self.spec.ridge_height - self.spec.eave_height;
+        let to_global = |v: DVec3| rotate_y(v, self.spec.heading);
+        let c = self.spec.centre;
         let plane = |n_local: DVec3, point_local: DVec3| {
             let n = to_global(n_local.normalize());
             (n, n.dot(c + to_global(point_local)))
         };
         // roof u>0 side: y − eave ≤ rise (1 − u/hw) ⇔ (rise/hw) u + y ≤ eave + rise
-        let ridge = DVec3::new(0.0, self.ridge_height, 0.0);
+        let ridge = DVec3::new(0.0, self.spec.ridge_height, 0.0);
         self.planes = [
             plane(DVec3::new(-1.0, 0.0, 0.0), DVec3::new(-hw, 0.0, 0.0)),
             plane(DVec3::new(1.0, 0.0, 0.0), DVec3::new(hw, 0.0, 0.0)),
@@ -215,34 +203,34 @@ impl Building {
         for (su, sw) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
             let p = c + to_global(DVec3::new(su * hw, 0.0, sw * hl));
             lo = lo.min(p);
-            hi = hi.max(p + DVec3::new(0.0, self.ridge_height, 0.0));
+            hi = hi.max(p + DVec3::new(0.0, self.spec.ridge_height, 0.0));
         }
         self.bounds = (lo, hi);
     }
 
     /// Footprint centre and base height, m.
     pub fn centre(&self) -> DVec3 {
-        self.centre
+        self.spec.centre
     }
     /// Width across the ridge, m.
     pub fn width(&self) -> f64 {
-        self.width
+        self.spec.width
     }
     /// Length along the ridge, m.
     pub fn length(&self) -> f64 {
-        self.length
+        self.spec.length
     }
     /// Heading a of the rotation R_y(a), rad.
     pub fn heading(&self) -> f64 {
-        self.heading
+        self.spec.heading
     }
     /// Eave height above the base, m.
     pub fn eave_height(&self) -> f64 {
-        self.eave_height
+        self.spec.eave_height
     }
     /// Ridge height above the base, m.
     pub fn ridge_height(&self) -> f64 {
-        self.ridge_height
+        self.spec.ridge_height
     }
     /// Axis-aligned bounding box (min, max), m.
     pub fn bounds(&self) -> (DVec3, DVec3) {
@@ -272,13 +260,13 @@ impl Building {
             .enumerate()
             .map(|(k, (n, d))| (k, n.dot(p) - d))
             .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
-        (FACES[k], self.planes[k].0)
+        (Face::ALL[k], self.planes[k].0)
     }
 
     /// `p` (global, m) in the building's own axes: origin at the footprint centre on the base,
     /// x across the ridge, y up, z along the ridge (the inverse of the heading rotation).
     pub fn to_local(&self, p: DVec3) -> DVec3 {
-        rotate_y_sin_cos(p - self.centre, self.to_local_turn)
+        rotate_y_sin_cos(p - self.spec.centre, self.to_local_turn)
     }
 
     /// Outward unit normal (global) of the roof slope on `p`'s side of the ridge: the

@@ -13,10 +13,8 @@ use glam::DVec3;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "FacadeSpec", into = "FacadeSpec"))]
 pub struct Facade {
-    bottom_centre: DVec3,
-    width: f64,
-    height: f64,
-    heading: f64,
+    /// The placement and size it was built from.
+    spec: FacadeSpec,
     normal: DVec3,
     tangent: DVec3,
 }
@@ -92,10 +90,7 @@ impl Facade {
         finite("facade.heading", heading)?;
         let normal = rotate_y(DVec3::new(-1.0, 0.0, 0.0), heading);
         Ok(Self {
-            bottom_centre,
-            width,
-            height,
-            heading,
+            spec,
             normal,
             tangent: DVec3::Y.cross(normal),
         })
@@ -103,12 +98,7 @@ impl Facade {
 
     /// The placement and size it was built from.
     pub fn spec(&self) -> FacadeSpec {
-        FacadeSpec {
-            bottom_centre: self.bottom_centre,
-            width: self.width,
-            height: self.height,
-            heading: self.heading,
-        }
+        self.spec
     }
 
     /// An unbounded vertical plane x = `x` facing upwind (the paper's recording planes), as a
@@ -133,17 +123,17 @@ impl Facade {
     /// Signed distance of `p` from the facade plane along the normal, m.
     #[inline]
     pub fn distance(&self, p: DVec3) -> f64 {
-        self.normal.dot(p - self.bottom_centre)
+        self.normal.dot(p - self.spec.bottom_centre)
     }
     /// (lateral offset, height above bottom) of a point in the plane, m.
     pub fn coordinates(&self, p: DVec3) -> (f64, f64) {
-        let d = p - self.bottom_centre;
+        let d = p - self.spec.bottom_centre;
         (self.tangent.dot(d), d.y)
     }
     /// True when the in-plane coordinates lie within the rectangle (edges included).
     pub fn covers(&self, p: DVec3) -> bool {
         let (s, y) = self.coordinates(p);
-        s.abs() <= 0.5 * self.width && (0.0..=self.height).contains(&y)
+        s.abs() <= 0.5 * self.spec.width && (0.0..=self.spec.height).contains(&y)
     }
     /// Builds the pass record at a located crossing.
     pub(crate) fn pass(&self, facade: usize, time: f64, position: DVec3, velocity: DVec3) -> FacadePass {
