@@ -40,7 +40,7 @@ use crate::lanes::{Avx2, F4};
 use crate::lanes::{Pack, F2};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
-use crate::simulation::{FieldMean, LoadedMean, MeanWindOf, Simulation, UniformMean};
+use crate::simulation::{with_mean_kind, MeanWindOf, Simulation};
 use crate::wind::MeanWind;
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use std::ops::Range;
@@ -327,13 +327,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
         consume: impl FnMut(&mut Vec<T>) + Send,
     ) -> Result<()> {
         // the kind of field is chosen once per run: each lane loop holds one copy of the step
-        if self.scenario.surface_pressure.is_some() {
-            self.drive_in::<T, LoadedMean>(range, summary, make, consume)
-        } else if self.scenario.wind_field.is_uniform() {
-            self.drive_in::<T, UniformMean>(range, summary, make, consume)
-        } else {
-            self.drive_in::<T, FieldMean>(range, summary, make, consume)
-        }
+        let sc = &self.scenario;
+        with_mean_kind!(sc.surface_pressure.is_some(), sc.wind_field, M => self.drive_in::<T, M>(range, summary, make, consume))
     }
 
     /// [`drive`](Self::drive) with the mean wind evaluated by `M`.

@@ -56,7 +56,7 @@ mod stage;
 pub use builder::SimulationBuilder;
 use events::{earliest, FacadeLog, Ground, Planes, Recorder, Terminal};
 use stage::stage_wind;
-pub(crate) use stage::{FieldMean, LoadedMean, MeanWindOf, UniformMean};
+pub(crate) use stage::{with_mean_kind, FieldMean, LoadedMean, MeanWindOf, UniformMean};
 
 /// What one call to [`Simulation::step`] did.
 #[derive(Debug, Clone, PartialEq)]
@@ -321,13 +321,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// Those of [`step`](Self::step).
     pub fn run_to_contact(&mut self) -> Result<Contact> {
         // one loop per kind of field, each its own function (see `advance`)
-        if self.pressure.is_some() {
-            self.run_with::<LoadedMean>()
-        } else if self.field.is_uniform() {
-            self.run_with::<UniformMean>()
-        } else {
-            self.run_with::<FieldMean>()
-        }
+        with_mean_kind!(self.pressure.is_some(), self.field, M => self.run_with::<M>())
     }
 
     #[inline]
@@ -351,13 +345,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     fn advance(&mut self) -> Result<bool> {
         // the uniform field is a monomorphised path of its own: it never needs the stage
         // position, and the paper's flights keep their speed
-        if self.pressure.is_some() {
-            self.advance_in::<LoadedMean>()
-        } else if self.field.is_uniform() {
-            self.advance_in::<UniformMean>()
-        } else {
-            self.advance_in::<FieldMean>()
-        }
+        with_mean_kind!(self.pressure.is_some(), self.field, M => self.advance_in::<M>())
     }
 
     /// [`advance`](Self::advance) with the normalised mean wind of `M`.

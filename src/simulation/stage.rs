@@ -60,6 +60,26 @@ impl MeanWindOf for LoadedMean {
     }
 }
 
+/// Evaluates `$body` with the type `$M` set to the [`MeanWindOf`] of a flight: [`LoadedMean`]
+/// when it has a surface-pressure load (`$loaded`), else [`UniformMean`] for the uniform
+/// `$field`, else [`FieldMean`]. The one place the choice is made, for the single-flight loops
+/// and the Monte Carlo engine (which chooses once per run).
+macro_rules! with_mean_kind {
+    ($loaded:expr, $field:expr, $M:ident => $body:expr) => {
+        if $loaded {
+            type $M = $crate::simulation::LoadedMean;
+            $body
+        } else if $field.is_uniform() {
+            type $M = $crate::simulation::UniformMean;
+            $body
+        } else {
+            type $M = $crate::simulation::FieldMean;
+            $body
+        }
+    };
+}
+pub(crate) use with_mean_kind;
+
 /// The wind at one RK4 stage: the gust model's δ on the mean field of `M`, scaled by
 /// `wind`. A field with a place to give tells the gust model where the stage is
 /// ([`GustModel::gust_in`]); the uniform field calls the plain [`GustModel::gust`], as the
