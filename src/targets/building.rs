@@ -394,76 +394,43 @@ mod tests {
 
     #[test]
     fn invalid_buildings() {
-        let c = DVec3::ZERO;
-        let name = |r: Result<Building>| match r {
+        // a valid 9 × 10 m house, eaves 6 m, ridge 7 m, with one dimension spoiled at a time
+        let ok = BuildingSpec {
+            centre: DVec3::ZERO,
+            width: 9.0,
+            length: 10.0,
+            heading: 0.0,
+            eave_height: 6.0,
+            ridge_height: 7.0,
+        };
+        let name = |spec: BuildingSpec| match Building::new(spec) {
             Err(Error::InvalidParameter { name, .. }) => name,
             _ => panic!(),
         };
+        assert!(Building::new(ok).is_ok());
+        assert_eq!(name(BuildingSpec { width: 0.0, ..ok }), "building.width");
+        assert_eq!(name(BuildingSpec { length: -1.0, ..ok }), "building.length");
         assert_eq!(
-            name(Building::new(BuildingSpec {
-                centre: c,
-                width: 0.0,
-                length: 10.0,
-                heading: 0.0,
-                eave_height: 6.0,
-                ridge_height: 7.0
-            })),
-            "building.width"
-        );
-        assert_eq!(
-            name(Building::new(BuildingSpec {
-                centre: c,
-                width: 9.0,
-                length: -1.0,
-                heading: 0.0,
-                eave_height: 6.0,
-                ridge_height: 7.0
-            })),
-            "building.length"
-        );
-        assert_eq!(
-            name(Building::new(BuildingSpec {
-                centre: c,
-                width: 9.0,
-                length: 10.0,
-                heading: 0.0,
-                eave_height: 6.0,
-                ridge_height: 5.0
-            })),
+            name(BuildingSpec {
+                ridge_height: 5.0,
+                ..ok
+            }),
             "building.ridge_height"
         );
         assert_eq!(
-            name(Building::new(BuildingSpec {
+            name(BuildingSpec {
                 centre: DVec3::new(f64::NAN, 0.0, 0.0),
-                width: 9.0,
-                length: 10.0,
-                heading: 0.0,
-                eave_height: 6.0,
-                ridge_height: 7.0
-            })),
+                ..ok
+            }),
             "building.centre"
         );
         assert_eq!(
-            name(Building::new(BuildingSpec {
-                centre: c,
-                width: 9.0,
-                length: 10.0,
+            name(BuildingSpec {
                 heading: f64::NAN,
-                eave_height: 6.0,
-                ridge_height: 7.0
-            })),
+                ..ok
+            }),
             "building.heading"
         );
-        assert_eq!(
-            name(Building::new(BuildingSpec {
-                centre: c,
-                width: 9.0,
-                length: 10.0,
-                heading: 0.0,
-                eave_height: 0.0,
-                ridge_height: 7.0
-            })),
-            "building.eave_height"
-        );
+        assert_eq!(name(BuildingSpec { eave_height: 0.0, ..ok }), "building.eave_height");
     }
 }
