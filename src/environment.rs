@@ -38,7 +38,7 @@ impl Environment {
     /// sign slip) is an error.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// [`Error::InvalidParameter`](crate::error::Error::InvalidParameter) naming
     /// `environment.air_density` or `environment.gravity`.
     pub fn validate(&self) -> Result<()> {
         non_negative("environment.air_density", self.air_density)?;
@@ -80,12 +80,12 @@ impl AeroOptions {
     /// rotation (Eq. 13); a positive coefficient would feed energy into it.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// [`Error::InvalidParameter`](crate::error::Error::InvalidParameter) naming
     /// `aero_options.damping_coefficients` and the bad component.
     pub fn validate(&self) -> Result<()> {
         for c in self.damping_coefficients.to_array() {
             if !(c.is_finite() && c <= 0.0) {
-                return Err(crate::Error::InvalidParameter {
+                return Err(crate::error::Error::InvalidParameter {
                     name: "aero_options.damping_coefficients",
                     value: c,
                     reason: "each must be finite and <= 0 (damping opposes the rotation)",

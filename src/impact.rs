@@ -2,7 +2,7 @@
 
 use crate::plate::Plate;
 use crate::state::canonical;
-use crate::targets::{FacadePass, Face};
+use crate::targets::{FacadePass, Face, TargetPass};
 use glam::{DQuat, DVec3};
 
 /// The solid surface a flight ended on.
@@ -19,6 +19,11 @@ pub enum Surface {
         index: usize,
         /// The face hit.
         face: Face,
+    },
+    /// A custom [`Terminal`](crate::targets::Terminal) target.
+    Target {
+        /// Index of the target in the scenario's `custom_targets`.
+        index: usize,
     },
 }
 
@@ -141,6 +146,10 @@ pub struct Impact {
     pub crossings: Vec<PlaneCrossing>,
     /// Every pass through a facade before (or at) the impact, in time order.
     pub facade_passes: Vec<FacadePass>,
+    /// Every pass through a custom [`Recorder`](crate::targets::Recorder) target before (or
+    /// at) the impact ([`Simulation::target_passes`](crate::simulation::Simulation::target_passes)).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub target_passes: Vec<TargetPass>,
 }
 
 impl Contact {
@@ -157,7 +166,8 @@ impl Contact {
 }
 
 impl Impact {
-    /// Builds the report for `plate` from a contact and the crossings.
+    /// Builds the report for `plate` from a contact and the crossings (with no custom-target
+    /// passes: set [`target_passes`](Self::target_passes) for those).
     pub fn new(plate: &Plate, contact: Contact, crossings: Vec<PlaneCrossing>, facade_passes: Vec<FacadePass>) -> Self {
         let (speed, momentum, kinetic_energy) = contact.severity(plate);
         Self {
@@ -167,6 +177,7 @@ impl Impact {
             contact,
             crossings,
             facade_passes,
+            target_passes: Vec::new(),
         }
     }
     /// The surface hit.

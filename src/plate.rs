@@ -36,7 +36,7 @@ struct PlateSpec {
 
 #[cfg(feature = "serde")]
 impl TryFrom<PlateSpec> for Plate {
-    type Error = crate::Error;
+    type Error = crate::error::Error;
     fn try_from(p: PlateSpec) -> Result<Self> {
         Plate::new(p.l_x, p.l_y, p.l_z, p.mass)
     }
@@ -164,7 +164,7 @@ mod tests {
             (0.0501, 0.5, 2.0, 1.0, "plate.l_x"),
         ] {
             match Plate::new(lx, ly, lz, m) {
-                Err(crate::Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+                Err(crate::error::Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
                 other => panic!("expected error for {name}, got {other:?}"),
             }
         }

@@ -60,10 +60,7 @@ fn streamed_counts_give_the_stored_outcomes_risk_bit_for_bit() {
     let l = levels();
     let mut hit_somewhere = 0;
     for target in [Target::Building(0), Target::Building(1), Target::Facade(0)] {
-        let stored = match target {
-            Target::Building(i) => TargetHits::building(&sc, &run, i).unwrap(),
-            Target::Facade(i) => TargetHits::facade(&sc, &run, i).unwrap(),
-        };
+        let stored = TargetHits::of(&sc, &run, target).unwrap();
         assert_eq!(counts.hit(target).unwrap(), stored.hit, "{target:?}");
         assert_eq!(
             bits(&counts.momentum_exceedance(target).unwrap()),

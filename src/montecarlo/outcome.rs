@@ -1,7 +1,7 @@
 //! Per-flight results of a Monte Carlo run.
 
 use crate::impact::{KineticEnergy, PlaneCrossing, Surface};
-use crate::targets::FacadePass;
+use crate::targets::{FacadePass, TargetPass};
 use glam::DVec3;
 
 /// Why a Monte Carlo flight produced no landing.
@@ -17,21 +17,21 @@ pub enum FailureKind {
     /// The sampled V_H was not finite and > 0.
     InvalidWindSpeed,
     /// The time step exceeds the stable limit for the flight's wind
-    /// ([`Error::TimeStepTooLarge`](crate::Error::TimeStepTooLarge)).
+    /// ([`Error::TimeStepTooLarge`](crate::error::Error::TimeStepTooLarge)).
     TimeStepTooLarge,
 }
 
 impl FailureKind {
     /// The kind of a flight's failure for the errors that are properties of the flight (its
-    /// sampled wind or its trajectory): [`Error::TimeLimit`](crate::Error::TimeLimit),
-    /// [`Error::NonFinite`](crate::Error::NonFinite) and
-    /// [`Error::TimeStepTooLarge`](crate::Error::TimeStepTooLarge). `None` for every other
+    /// sampled wind or its trajectory): [`Error::TimeLimit`](crate::error::Error::TimeLimit),
+    /// [`Error::NonFinite`](crate::error::Error::NonFinite) and
+    /// [`Error::TimeStepTooLarge`](crate::error::Error::TimeStepTooLarge). `None` for every other
     /// error: the Monte Carlo engine returns those as they are and ends the run.
-    pub fn of(error: &crate::Error) -> Option<FailureKind> {
+    pub fn of(error: &crate::error::Error) -> Option<FailureKind> {
         match error {
-            crate::Error::TimeLimit { .. } => Some(FailureKind::TimeLimit),
-            crate::Error::NonFinite { .. } => Some(FailureKind::NonFinite),
-            crate::Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
+            crate::error::Error::TimeLimit { .. } => Some(FailureKind::TimeLimit),
+            crate::error::Error::NonFinite { .. } => Some(FailureKind::NonFinite),
+            crate::error::Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
             _ => None,
         }
     }
@@ -61,7 +61,8 @@ pub struct FlightOutcome {
     pub wind_speed: f64,
     /// Flight time, s.
     pub flight_time: f64,
-    /// The surface the flight ended on (the ground unless buildings are targets).
+    /// The surface the flight ended on (the ground unless buildings or custom terminal
+    /// targets are in the scenario).
     pub surface: Surface,
     /// Contact point of the centroid (on the ground: the landing point), m.
     #[cfg_attr(feature = "schema", schemars(with = "[f64; 3]"))]
@@ -88,4 +89,8 @@ pub struct FlightOutcome {
     pub crossings: Vec<PlaneCrossing>,
     /// Facade passes, in time order.
     pub facade_passes: Vec<FacadePass>,
+    /// Passes through the custom recorder targets
+    /// ([`Simulation::target_passes`](crate::simulation::Simulation::target_passes)).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub target_passes: Vec<TargetPass>,
 }

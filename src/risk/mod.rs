@@ -80,11 +80,25 @@ pub struct Exceedance {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[non_exhaustive]
 pub enum Target {
     /// Building `i` of the scenario (a flight's contact with it).
     Building(usize),
     /// Facade `i` of the scenario (a flight's first inbound pass through it).
     Facade(usize),
+    /// Custom target `i` of the scenario's `custom_targets`: a flight's contact with a
+    /// [`Terminal`](crate::targets::Terminal), or its first inbound pass through a
+    /// [`Recorder`](crate::targets::Recorder).
+    Custom(usize),
+}
+
+impl Target {
+    /// The target's index in its list.
+    pub fn index(&self) -> usize {
+        match *self {
+            Target::Building(i) | Target::Facade(i) | Target::Custom(i) => i,
+        }
+    }
 }
 
 /// Impacts on one target, with the hit probability per flight attempted.
@@ -188,6 +202,20 @@ impl TargetHits {
         }
     }
 
+    /// The hits of `target` by the flights of `run` (flown from `scenario`): whichever of
+    /// [`building`](Self::building), [`facade`](Self::facade) and [`custom`](Self::custom)
+    /// the target is.
+    ///
+    /// # Errors
+    /// Those of the three.
+    pub fn of(scenario: &Scenario, run: &MonteCarloRun, target: Target) -> Result<Self> {
+        match target {
+            Target::Building(i) => Self::building(scenario, run, i),
+            Target::Facade(i) => Self::facade(scenario, run, i),
+            Target::Custom(i) => Self::custom(scenario, run, i),
+        }
+    }
+
     /// Contacts of the flights of `run` (flown from `scenario`) with the scenario's building
     /// `building`.
     ///
@@ -240,6 +268,48 @@ impl TargetHits {
             })
             .collect();
         Ok(Self::new(Target::Facade(facade), run, impacts))
+    }
+
+    /// The contacts of the flights of `run` (flown from `scenario`) with the scenario's custom
+    /// target `target` when it is a [`Terminal`](crate::targets::Terminal) (momentum and
+    /// total kinetic energy at the contact, the point its
+    /// [`surface_point`](crate::targets::Terminal::surface_point)), or the first inbound pass of
+    /// each flight through it when it is a [`Recorder`](crate::targets::Recorder) (momentum
+    /// m|v| and translational energy, as for a facade).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `custom_target` when the scenario has no such target.
+    pub fn custom(scenario: &Scenario, run: &MonteCarloRun, target: usize) -> Result<Self> {
+        check_index("custom_target", target, scenario.custom_targets.len())?;
+        let mass = scenario.plate.mass();
+        let terminal = scenario.custom_targets[target].is_terminal();
+        let impacts = run
+            .outcomes
+            .iter()
+            .filter_map(|o: &FlightOutcome| {
+                if terminal {
+                    return (o.surface == Surface::Target { index: target }).then_some(TargetImpact {
+                        index: o.index,
+                        face: None,
+                        point: o.surface_point,
+                        momentum: o.momentum,
+                        energy: o.kinetic_energy.total(),
+                        incidence_angle: o.incidence_angle,
+                    });
+                }
+                let p = o.target_passes.iter().find(|p| p.target == target && p.inbound)?;
+                let speed = p.velocity.length();
+                Some(TargetImpact {
+                    index: o.index,
+                    face: None,
+                    point: p.surface_point,
+                    momentum: mass * speed,
+                    energy: 0.5 * mass * speed * speed,
+                    incidence_angle: p.incidence_angle,
+                })
+            })
+            .collect();
+        Ok(Self::new(Target::Custom(target), run, impacts))
     }
 
     /// Momentum exceedance at `levels` (kg m/s).

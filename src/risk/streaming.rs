@@ -75,7 +75,7 @@ pub struct RiskCounts {
     pub flights: u64,
     /// The levels of the counts.
     pub levels: RiskLevels,
-    /// The buildings of the scenario in order, then its facades.
+    /// The buildings of the scenario in order, then its facades, then its custom targets.
     pub targets: Vec<TargetCounts>,
     /// The run the counts belong to (`None` in counts written before keys existed).
     #[cfg_attr(feature = "serde", serde(default))]
@@ -85,12 +85,12 @@ pub struct RiskCounts {
     pub ranges: Vec<[u64; 2]>,
 }
 
-/// What one flight contributes: its building contact and its first inbound pass through each
-/// facade, as (target position in [`RiskCounts::targets`], face, momentum, energy).
+/// What one flight contributes: its contact with a building or a custom terminal, and its
+/// first inbound pass through each facade and each custom recorder, as (target position in [`RiskCounts::targets`], face, momentum, energy).
 pub(crate) struct RiskFlight(Vec<(usize, Option<Face>, f64, f64)>);
 
 impl RiskCounts {
-    fn new(buildings: usize, facades: usize, levels: RiskLevels, key: RunKey, range: &Range<u64>) -> Self {
+    fn new([buildings, facades, custom]: [usize; 3], levels: RiskLevels, key: RunKey, range: &Range<u64>) -> Self {
         let counts = |target| TargetCounts {
             target,
             hits: 0,
@@ -101,6 +101,7 @@ impl RiskCounts {
         let targets = (0..buildings)
             .map(|i| counts(Target::Building(i)))
             .chain((0..facades).map(|i| counts(Target::Facade(i))))
+            .chain((0..custom).map(|i| counts(Target::Custom(i))))
             .collect();
         Self {
             flights: 0,
@@ -205,9 +206,7 @@ impl RiskCounts {
             .find(|t| t.target == target)
             .ok_or(Error::InvalidParameter {
                 name: "target",
-                value: match target {
-                    Target::Building(i) | Target::Facade(i) => i as f64,
-                },
+                value: target.index() as f64,
                 reason: "no target with this index in the scenario",
             })
     }
@@ -273,8 +272,9 @@ fn curve(levels: &[f64], above: &[u64], hits: u64, flights: u64) -> Vec<Exceedan
 
 impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
     /// The summary of the shard `range` together with the streamed risk counts of every
-    /// building and facade of the scenario at `levels`: hits (building contacts; first
-    /// inbound facade passes), exceedance counts of momentum m|v| and energy (total kinetic
+    /// building, facade and custom target of the scenario at `levels`: hits (contacts with a
+    /// building or a custom terminal; first inbound passes through a facade or a custom
+    /// recorder), exceedance counts of momentum m|v| and energy (total kinetic
     /// energy at a building contact, translational at a facade pass), hits per face. No
     /// outcome is stored: memory does not grow with the flight count. Shards merge with
     /// [`Summary::merge`] and [`RiskCounts::merge`].
@@ -285,21 +285,38 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
     pub fn run_risk(&self, range: Range<u64>, levels: &RiskLevels) -> Result<(Summary, RiskCounts)> {
         levels.validate()?;
         let sc = self.scenario();
-        let (buildings, mass) = (sc.buildings.len(), sc.plate.mass());
-        let mut counts = RiskCounts::new(buildings, sc.facades.len(), levels.clone(), self.key(), &range);
+        let (buildings, facades, mass) = (sc.buildings.len(), sc.facades.len(), sc.plate.mass());
+        let custom = buildings + facades;
+        let mut counts = RiskCounts::new(
+            [buildings, facades, sc.custom_targets.len()],
+            levels.clone(),
+            self.key(),
+            &range,
+        );
+        let recorders: Vec<usize> = (0..sc.custom_targets.len())
+            .filter(|&k| !sc.custom_targets[k].is_terminal())
+            .collect();
         let summary = self.run_records(
             range,
             |sim, _, flown| {
                 let mut hits = Vec::new();
                 if let Ok((_, c)) = flown {
-                    if let Surface::Building { index, face } = c.surface {
-                        let (_, momentum, energy) = c.severity(sim.model().plate());
-                        hits.push((index, Some(face), momentum, energy.total()));
+                    let (_, momentum, energy) = c.severity(sim.model().plate());
+                    match c.surface {
+                        Surface::Building { index, face } => hits.push((index, Some(face), momentum, energy.total())),
+                        Surface::Target { index } => hits.push((custom + index, None, momentum, energy.total())),
+                        _ => {}
                     }
                     for (k, _) in sim.facades().iter().enumerate() {
                         if let Some(p) = sim.facade_passes().iter().find(|p| p.facade == k && p.inbound) {
                             let speed = p.velocity.length();
                             hits.push((buildings + k, None, mass * speed, 0.5 * mass * speed * speed));
+                        }
+                    }
+                    for &k in &recorders {
+                        if let Some(p) = sim.target_passes().iter().find(|p| p.target == k && p.inbound) {
+                            let speed = p.velocity.length();
+                            hits.push((custom + k, None, mass * speed, 0.5 * mass * speed * speed));
                         }
                     }
                 }

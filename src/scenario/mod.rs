@@ -30,7 +30,7 @@ use crate::error::{finite, positive, Error, Result};
 use crate::gust::{GustModel, GustSpec};
 use crate::plate::Plate;
 use crate::state::RigidState;
-use crate::targets::{Building, Facade, RoofContact};
+use crate::targets::{Building, CustomTarget, Facade, RoofContact};
 use crate::wind::{SurfacePressureLoad, WindField, WindFieldSpec};
 use crate::wind_speed::{SpeedDefinition, WindSpeedSampler, WindSpeedSpec};
 use glam::{DQuat, DVec3};
@@ -107,6 +107,16 @@ pub struct Scenario<G = GustSpec> {
     /// Recording facades.
     #[cfg_attr(feature = "serde", serde(default))]
     pub facades: Vec<Facade>,
+    /// Targets of the caller's own ([`CustomTarget`]: a [`Terminal`](crate::targets::Terminal)
+    /// ends a flight on contact, a [`Recorder`](crate::targets::Recorder) records passes),
+    /// numbered by their place in this list. They are code, not data: a scenario holding one
+    /// refuses to be serialised, and the serde form has none (default empty).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty", with = "crate::targets::serde_form")
+    )]
+    #[cfg_attr(feature = "schema", schemars(skip))]
+    pub custom_targets: Vec<CustomTarget>,
     /// Suggested number of Monte Carlo flights.
     pub flights: usize,
 }
@@ -132,6 +142,7 @@ impl Default for Scenario<GustSpec> {
             buildings: Vec::new(),
             roof_contact: None,
             facades: Vec::new(),
+            custom_targets: Vec::new(),
             flights: 1000,
         }
     }
@@ -158,6 +169,7 @@ impl<G: GustModel + Clone> Scenario<G> {
             buildings: self.buildings,
             roof_contact: self.roof_contact,
             facades: self.facades,
+            custom_targets: self.custom_targets,
             flights: self.flights,
         }
     }

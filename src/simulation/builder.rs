@@ -1,6 +1,6 @@
 //! [`SimulationBuilder`]: the inputs of one flight, validated by `build`.
 
-use super::events::{FacadeLog, Ground, Planes};
+use super::detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
 use super::Simulation;
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::FlightModel;
@@ -11,7 +11,7 @@ use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
 use crate::scenario::Scenario;
 use crate::state::RigidState;
-use crate::targets::{Building, Facade};
+use crate::targets::{Building, CustomTarget, Facade};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindFieldSpec};
 use crate::wind_speed::{SpeedDefinition, WindSpeedSampler, WindSpeedSpec};
 use std::sync::Arc;
@@ -248,6 +248,15 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
         self.scenario.facades = facades.to_vec();
         self
     }
+    /// Adds a target of the caller's own ([`CustomTarget`]): a
+    /// [`Terminal`](crate::targets::Terminal) ends the flight at its first contact
+    /// ([`Surface::Target`](crate::impact::Surface::Target)), a
+    /// [`Recorder`](crate::targets::Recorder) records passes
+    /// ([`Simulation::target_passes`]). Targets are numbered in the order added.
+    pub fn custom_target(mut self, target: CustomTarget) -> Self {
+        self.scenario.custom_targets.push(target);
+        self
+    }
     /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
     /// models draw from it.
     pub fn seed(mut self, seed: u64) -> Self {
@@ -301,6 +310,13 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             flight_wind_ratio: sc.flight_wind_ratio()?,
         };
         let initial = sc.initial_state;
+        let (mut terminals, mut recorders) = (Vec::new(), Vec::new());
+        for (k, t) in sc.custom_targets.into_iter().enumerate() {
+            match t {
+                CustomTarget::Terminal(t) => terminals.push((k, t)),
+                CustomTarget::Recorder(r) => recorders.push((k, r)),
+            }
+        }
         let mut sim = Simulation {
             model: FlightModel::new(sc.plate, sc.environment, sc.aero, coefficients),
             gust: sc.gust,
@@ -317,6 +333,8 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             buildings: sc.buildings,
             roof_contact: sc.roof_contact,
             facades: FacadeLog::new(sc.facades),
+            terminals: CustomTerminals(terminals),
+            recorders: CustomRecorders::new(recorders),
             state: initial,
             step_index: 0,
             contact: None,

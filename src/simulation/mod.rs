@@ -4,7 +4,6 @@ use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
 use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::environment::Environment;
 use crate::error::{finite, finite_vec, Error, Result};
-use crate::events::HermiteSegment;
 use crate::gust::{GustModel, NoGust, StageClock};
 use crate::impact::{Contact, Impact, PlaneCrossing};
 use crate::lanes::Pack;
@@ -12,7 +11,7 @@ use crate::plate::Plate;
 use crate::rng::FlightRng;
 use crate::state::RigidState;
 use crate::stepper::{rk4_step, rk4_step_lanes, rk4_step_loaded};
-use crate::targets::{check_outside, Building, Facade, FacadePass, RoofContact, RoofResolution};
+use crate::targets::{check_outside, Building, Facade, FacadePass, RoofContact, TargetPass};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
 use std::sync::Arc;
@@ -54,11 +53,11 @@ pub fn max_time_step(plate: &Plate, environment: &Environment, wind_speed: f64) 
 }
 
 mod builder;
-mod events;
+mod detect;
 mod stage;
 
 pub use builder::SimulationBuilder;
-use events::{earliest, FacadeLog, Ground, Planes, Recorder, Terminal};
+use detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
 use stage::stage_wind;
 pub(crate) use stage::{with_mean_kind, FieldMean, LoadedMean, MeanWindOf, UniformMean};
 
@@ -122,6 +121,8 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     buildings: Vec<Building>,
     roof_contact: Option<RoofContact>,
     facades: FacadeLog,
+    terminals: CustomTerminals,
+    recorders: CustomRecorders,
     state: RigidState,
     step_index: u64,
     contact: Option<Contact>,
@@ -204,6 +205,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     pub fn facade_passes(&self) -> &[FacadePass] {
         &self.facades.passes
     }
+    /// Passes through the custom [`Recorder`](crate::targets::Recorder) targets so far, in
+    /// the order recorded: by step, then by target, then by time.
+    pub fn target_passes(&self) -> &[TargetPass] {
+        &self.recorders.passes
+    }
     /// The contact, once the flight has ended.
     pub fn contact(&self) -> Option<&Contact> {
         self.contact.as_ref()
@@ -249,6 +255,15 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             });
         }
         check_outside(&self.buildings, initial.position)?;
+        for (index, t) in &self.terminals.0 {
+            if t.contains(initial.position) {
+                return Err(Error::InvalidParameter {
+                    name: "initial_state.position",
+                    value: *index as f64,
+                    reason: "starts inside a custom terminal target (value: its index in custom_targets)",
+                });
+            }
+        }
         let spin = initial.angular_velocity.length();
         if spin * self.h > MAX_TURN_PER_STEP {
             return Err(Error::InvalidParameter {
@@ -278,6 +293,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.roof_touches = 0;
         self.planes.reset();
         self.facades.reset();
+        self.recorders.reset();
         self.gust.reset(&mut self.rng);
         Ok(())
     }
@@ -358,12 +374,14 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     fn impact_report(&self) -> Impact {
         let contact = self.contact.expect("impact_report after contact");
-        Impact::new(
+        let mut impact = Impact::new(
             self.model.plate(),
             contact,
             self.crossings().iter().flatten().copied().collect(),
             self.facades.passes.clone(),
-        )
+        );
+        impact.target_passes = self.recorders.passes.clone();
+        impact
     }
 
     /// One step; returns true when the flight ended inside it.
@@ -487,85 +505,5 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             return Err(Error::TimeLimit { t_max: self.t_max });
         }
         Ok(t)
-    }
-
-    /// The state the flight goes on from after touching building `index` at τ = `tau` of
-    /// `seg` (the step to the free RK4 result `next`), when the roof contact model resolves
-    /// the touch; `None` when the touch ends the flight (no model, a wall, the panel at rest,
-    /// or a corrected position still inside the solid).
-    #[inline(never)]
-    fn roof_resolution(&self, index: usize, seg: &HermiteSegment, tau: f64, next: &RigidState) -> Option<RigidState> {
-        let model = self.roof_contact?;
-        let building = &self.buildings[index];
-        let (face, _) = building.face_at(seg.position(tau));
-        if !face.is_roof() {
-            return None;
-        }
-        let (normal, plane) = building.face_plane(face);
-        let resting = self.model.environment().gravity * self.h;
-        match model.resolve(
-            normal,
-            plane,
-            seg.velocity(tau),
-            (next.position, next.velocity),
-            resting,
-        ) {
-            RoofResolution::Continue { position, velocity } if !building.contains(position) => Some(RigidState {
-                position,
-                velocity,
-                ..*next
-            }),
-            _ => None,
-        }
-    }
-
-    /// Takes the step from `t` to the RK4 result `next`: locates events inside it and
-    /// returns true when the flight ended there.
-    #[inline]
-    fn step_end(&mut self, t: f64, next: RigidState) -> Result<bool> {
-        if !next.is_finite() {
-            return Err(Error::NonFinite { time: t });
-        }
-        let seg = HermiteSegment::between(&self.state, &next, self.h);
-        // the terminal events: the earliest contact ends the flight (ground first, so that a
-        // building contact at the same τ does not replace it)
-        let mut hit: Option<(f64, Option<usize>)> = None;
-        earliest(std::slice::from_ref(&self.ground), &seg, |_| None, &mut hit);
-        earliest(&self.buildings, &seg, Some, &mut hit);
-        // the recorders, up to the contact
-        let limit = hit.map_or(f64::INFINITY, |(t, _)| t);
-        self.planes.record(&seg, t, limit);
-        self.facades.record(&seg, t, limit);
-        if let Some((tau, Some(index))) = hit {
-            if let Some(state) = self.roof_resolution(index, &seg, tau, &next) {
-                self.roof_touches += 1;
-                self.state = state;
-                self.step_index += 1;
-                return Ok(false);
-            }
-        }
-        if let Some((tau, building)) = hit {
-            let position = seg.position(tau);
-            let velocity = seg.velocity(tau);
-            let (surface, normal, surface_point) = match building {
-                None => self.ground.surface_at(0, position),
-                Some(index) => self.buildings[index].surface_at(index, position),
-            };
-            self.contact = Some(Contact {
-                surface,
-                time: t + tau * self.h,
-                position,
-                velocity,
-                orientation: Contact::lerp_orientation(self.state.orientation, next.orientation, tau),
-                angular_velocity: self.state.angular_velocity.lerp(next.angular_velocity, tau),
-                normal,
-                incidence_angle: Contact::incidence(velocity, normal),
-                surface_point,
-            });
-            return Ok(true);
-        }
-        self.state = next;
-        self.step_index += 1;
-        Ok(false)
     }
 }

@@ -86,7 +86,7 @@ pub fn ks_bootstrap_p_value<P: Copy>(
 ///
 /// # Errors
 /// Those of [`fit_lognormal`](crate::stats::fit_lognormal).
-pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
+pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::error::Result<KsResult> {
     use super::fit::{fit_lognormal, LogNormal};
     fit_lognormal(sample)?;
     Ok(ks_bootstrap_p_value(
@@ -108,7 +108,7 @@ pub fn ks_lognormal(sample: &[f64], replicates: usize, seed: u64) -> crate::Resu
 ///
 /// # Errors
 /// Those of [`fit_gumbel`](crate::stats::fit_gumbel).
-pub fn ks_gumbel(sample: &[f64], replicates: usize, seed: u64) -> crate::Result<KsResult> {
+pub fn ks_gumbel(sample: &[f64], replicates: usize, seed: u64) -> crate::error::Result<KsResult> {
     use super::fit::fit_gumbel;
     use crate::wind_speed::Gumbel;
     fit_gumbel(sample)?;

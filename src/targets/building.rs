@@ -1,8 +1,8 @@
 //! A gable-roofed building as a convex solid (docs/MODEL.md §7 geometry).
 
 use crate::error::{finite, finite_vec, positive, radians, Error, Result};
-use crate::events::{bisect_root, HermiteSegment};
 use crate::geometry::{rotate_y, rotate_y_sin_cos};
+use crate::segment::{bisect_root, HermiteSegment};
 use glam::DVec3;
 
 /// A face of a [`Building`]. U is the building's local axis across the ridge (global x before

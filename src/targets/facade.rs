@@ -39,7 +39,7 @@ pub struct FacadeSpec {
 }
 
 impl TryFrom<FacadeSpec> for Facade {
-    type Error = crate::Error;
+    type Error = crate::error::Error;
     fn try_from(f: FacadeSpec) -> Result<Self> {
         Facade::new(f)
     }
@@ -81,7 +81,7 @@ impl Facade {
     /// Validated facade (sizes > 0, finite position and heading).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// [`Error::InvalidParameter`](crate::error::Error::InvalidParameter) naming
     /// `facade.bottom_centre`, `facade.width`, `facade.height` or `facade.heading`.
     pub fn new(spec: FacadeSpec) -> Result<Self> {
         let FacadeSpec {
@@ -111,7 +111,7 @@ impl Facade {
     /// facade 1e9 m wide and tall.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
+    /// [`Error::InvalidParameter`](crate::error::Error::InvalidParameter) naming
     /// `facade.bottom_centre` when `x` is not finite.
     pub fn plane_x(x: f64) -> Result<Self> {
         Self::new(FacadeSpec {

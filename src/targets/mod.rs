@@ -7,13 +7,22 @@
 //!
 //! A [`RoofContact`] (a model extension, off by default) lets a panel that comes down on a
 //! roof bounce or slide off it; walls and the ground still end the flight.
+//!
+//! Targets of the caller's own implement [`Terminal`] (ends a flight on contact) or
+//! [`Recorder`] (records passes) and go into a scenario's `custom_targets` as
+//! [`CustomTarget`]s: the simulation, the Monte Carlo engine and the risk outputs take them
+//! as they take the buildings and facades.
 
 mod building;
 mod contact;
+mod custom;
 mod facade;
 
 pub(crate) use building::check_outside;
 pub use building::{Building, BuildingSpec, Face};
 pub use contact::RoofContact;
 pub(crate) use contact::RoofResolution;
+#[cfg(feature = "serde")]
+pub(crate) use custom::serde_form;
+pub use custom::{CustomTarget, Recorder, TargetPass, Terminal};
 pub use facade::{Facade, FacadePass, FacadeSpec};
