@@ -133,13 +133,13 @@ fn wind_fields(c: &mut Criterion) {
     g.sample_size(10);
     g.measurement_time(Duration::from_secs(8));
     let wake = kordi_scenario_with_deg(0.0, KordiField::PrimeWake, true).unwrap();
-    let WindFieldSpec::Wake(w) = &wake.wind_field else {
+    let WindFieldSpec::Wake(w) = &wake.wind.field else {
         unreachable!()
     };
     let (x, y, z) = cfd_like_axes();
     let grid = kordi_placed_grid(GriddedField::sample(w, x, y, z, 0.0).unwrap()).unwrap();
     let mut gridded = wake.clone();
-    gridded.wind_field = grid.into();
+    gridded.wind.field = grid.into();
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
     for (name, sc) in [
         (

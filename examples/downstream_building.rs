@@ -73,7 +73,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             .fold(f64::INFINITY, f64::min);
         let target = source.with_centre(DVec3::new(gap - min_x, 0.0, 0.0))?;
         let mut scenario = kordi_scenario_deg(dir)?;
-        scenario.buildings = vec![source, target.clone()];
+        scenario.targets.buildings = vec![source, target.clone()];
         let run = MonteCarlo::builder(scenario.clone())
             .flights(flights)
             .seed(seed)

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 use support::scenario_args::ScenarioArgs;
 use support::{bin_counts, range_of, Chart};
 use windborne::montecarlo::MonteCarlo;
-use windborne::scenario::{wind_tunnel_targets_deg, Scenario, PAPER_SIMULATED};
+use windborne::scenario::{wind_tunnel_targets_deg, PAPER_SIMULATED};
 use windborne::stats::{fit_lognormal, kolmogorov_p_value, ks_lognormal, ks_statistic};
 
 /// Monte Carlo flights of the Kordi et al. (2010) roof panel at the five wind directions,
@@ -67,14 +67,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut total_flights = 0;
     for &dir in &directions {
         let scenario = cli.scenario.scenario(dir, "preset")?;
-        let n = flights.unwrap_or(scenario.flights as u64);
+        let n = flights.unwrap_or(scenario.flights);
         let bar = ProgressBar::new(n).with_message(format!("θ_w = {dir:>4}°"));
         bar.set_style(ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} flights")?.progress_chars("=> "));
         let b2 = bar.clone();
-        let scenario = Scenario {
-            time_step: dt,
-            ..scenario
-        };
+        let mut scenario = scenario;
+        scenario.integration.time_step = dt;
         let mut builder = MonteCarlo::builder(scenario)
             .flights(n)
             .seed(seed)

@@ -22,7 +22,7 @@ pub enum Surface {
     },
     /// A custom [`Terminal`](crate::targets::Terminal) target.
     Target {
-        /// Index of the target in the scenario's `custom_targets`.
+        /// Index of the target in the scenario's `targets.custom`.
         index: usize,
     },
 }

@@ -65,8 +65,8 @@ impl Recorder for Gate {
 
 fn with_targets(targets: Vec<CustomTarget>) -> Scenario {
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.planes = vec![X];
-    sc.custom_targets = targets;
+    sc.targets.planes = vec![X];
+    sc.targets.custom = targets;
     sc
 }
 
@@ -265,7 +265,7 @@ fn a_start_inside_a_custom_terminal_is_refused() {
         x: kordi_paper_scenario_deg(0.0).unwrap().initial_state.position.x,
         height: 50.0,
     })]);
-    sc.planes.clear();
+    sc.targets.planes.clear();
     match sc.simulation(AnalyticPlate::default()) {
         Err(Error::InvalidParameter { name, value, .. }) => {
             assert_eq!((name, value), ("initial_state.position", 0.0));
@@ -280,19 +280,22 @@ fn custom_targets_are_code_not_data() {
     let sc = with_targets(vec![CustomTarget::terminal(Fence { x: X, height: 2.0 })]);
     let err = serde_json::to_string(&sc).unwrap_err().to_string();
     assert!(
-        err.contains("scenario.custom_targets") && err.contains("Fence"),
+        err.contains("scenario.targets.custom") && err.contains("Fence"),
         "{err}"
     );
     // a scenario without them writes none and reads back equal
     let plain = with_targets(Vec::new());
     let text = serde_json::to_string(&plain).unwrap();
-    assert!(!text.contains("custom_targets"));
+    assert!(!text.contains("custom"));
     let back: Scenario = serde_json::from_str(&text).unwrap();
     assert_eq!(back, plain);
     // a list in the data is refused, an empty one is not
-    let listed = text.replacen('{', "{\"custom_targets\":[{\"x\":1}],", 1);
-    let err = serde_json::from_str::<Scenario>(&listed).unwrap_err().to_string();
+    let mut value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    value["targets"]["custom"] = serde_json::json!([{ "x": 1 }]);
+    let err = serde_json::from_value::<Scenario>(value.clone())
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("code, not data"), "{err}");
-    let empty = text.replacen('{', "{\"custom_targets\":[],", 1);
-    assert_eq!(serde_json::from_str::<Scenario>(&empty).unwrap(), plain);
+    value["targets"]["custom"] = serde_json::json!([]);
+    assert_eq!(serde_json::from_value::<Scenario>(value).unwrap(), plain);
 }

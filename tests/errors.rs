@@ -332,7 +332,7 @@ fn a_step_above_the_plates_aerodynamic_time_scale_is_refused() {
     }
     // in a Monte Carlo run each such flight is a counted failure, never a wrong landing
     let mut sc = windborne::scenario::kordi_paper_scenario_deg(0.0).unwrap();
-    sc.time_step = 0.2;
+    sc.integration.time_step = 0.2;
     let t = windborne::montecarlo::MonteCarlo::builder(sc)
         .flights(50)
         .build()

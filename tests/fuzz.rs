@@ -152,8 +152,8 @@ proptest! {
         use windborne::montecarlo::{Lanes, MonteCarlo};
         let lanes = [Lanes::Auto, Lanes::One, Lanes::Two, Lanes::Four][lanes];
         let mut scenario = windborne::scenario::kordi_paper_scenario_deg(15.0).unwrap();
-        scenario.time_step = h;
-        scenario.speed_definition = windborne::wind_speed::SpeedDefinition::Ratio(r);
+        scenario.integration.time_step = h;
+        scenario.wind.definition = windborne::wind_speed::SpeedDefinition::Ratio(r);
         let built = MonteCarlo::builder(scenario)
             .flights(flights)
             .chunk_size(chunk)

@@ -5,7 +5,7 @@ use windborne::glam::DVec3;
 use windborne::gust::{GustSpec, StagePattern, UniformGust};
 use windborne::montecarlo::{FailureKind, MonteCarlo, MonteCarloRun};
 use windborne::prelude::*;
-use windborne::scenario::{kordi_paper_scenario_deg, Scenario};
+use windborne::scenario::kordi_paper_scenario_deg;
 use windborne::stats::describe;
 use windborne::wind_speed::WindSpeedSpec;
 
@@ -69,7 +69,7 @@ fn many_tasks_out_of_order_fold_like_one_thread() {
     // than the threads' look-ahead window, chunks that straddle tasks (77 is coprime to the
     // task size), and a range that does not start at 0.
     let mut sc = kordi_paper_scenario_deg(45.0).unwrap();
-    sc.time_limit = 0.1;
+    sc.integration.time_limit = 0.1;
     let engine = |threads: usize| {
         MonteCarlo::builder(sc.clone())
             .flights(30_000)
@@ -176,7 +176,7 @@ fn streaming_summary_equals_two_pass_on_the_outcomes() {
 #[test]
 fn zero_gusts_and_fixed_wind_reproduce_the_deterministic_flight() {
     let mut sc = kordi_paper_scenario_deg(30.0).unwrap();
-    sc.wind_speed = WindSpeedSpec::Fixed(41.0);
+    sc.wind.speed = WindSpeedSpec::Fixed(41.0);
     sc.gust = GustSpec::Uniform(UniformGust::new(0.0, 0.0, StagePattern::default()).unwrap());
     let run = MonteCarlo::builder(sc.clone())
         .flights(50)
@@ -206,7 +206,7 @@ fn zero_gusts_and_fixed_wind_reproduce_the_deterministic_flight() {
 fn failures_are_counted_with_reasons() {
     // V_H ~ N(5, 10): about 31 % non-positive → counted, never dropped.
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.time_limit = 0.3; // most positive-speed flights will not land by 0.3 s
+    sc.integration.time_limit = 0.3; // most positive-speed flights will not land by 0.3 s
     let mc = MonteCarlo::builder(sc)
         .flights(400)
         .wind_speed_distribution(rand_distr::Normal::new(5.0, 10.0).unwrap())
@@ -232,7 +232,7 @@ fn progress_reaches_the_total() {
     let s2 = seen.clone();
     // flights of two steps each (a 0.1 s time limit), so that many batches are cheap
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.time_limit = 0.1;
+    sc.integration.time_limit = 0.1;
     let mc = MonteCarlo::builder(sc)
         .flights(100_000)
         .progress(move |d, t| s2.lock().unwrap().push((d, t)))
@@ -267,9 +267,9 @@ fn bad_scenario_input_is_a_typed_error() {
     assert_eq!(name(MonteCarlo::builder(none.clone()).build()), "flights");
     assert_eq!(MonteCarlo::builder(none).flights(10).build().unwrap().flights(), 10);
     let mut s = sc.clone();
-    s.wind_speed = WindSpeedSpec::Fixed(f64::NAN);
+    s.wind.speed = WindSpeedSpec::Fixed(f64::NAN);
     assert_eq!(name(MonteCarlo::builder(s.clone()).build()), "wind_speed.fixed");
-    s.wind_speed = WindSpeedSpec::Fixed(-40.0);
+    s.wind.speed = WindSpeedSpec::Fixed(-40.0);
     assert_eq!(name(MonteCarlo::builder(s).build()), "wind_speed.fixed");
     assert!(windborne::wind_speed::Gumbel::from_mean_std(56.0, -1.0).is_err());
     let mut s = sc.clone();
@@ -293,9 +293,10 @@ fn bad_scenario_input_is_a_typed_error() {
     assert!(MonteCarlo::builder(s).build().is_err());
     assert_eq!(
         name(
-            MonteCarlo::builder(Scenario {
-                time_step: 0.0,
-                ..sc.clone()
+            MonteCarlo::builder({
+                let mut s = sc.clone();
+                s.integration.time_step = 0.0;
+                s
             })
             .build()
         ),
@@ -303,9 +304,10 @@ fn bad_scenario_input_is_a_typed_error() {
     );
     assert_eq!(
         name(
-            MonteCarlo::builder(Scenario {
-                speed_definition: windborne::wind_speed::SpeedDefinition::Ratio(f64::NAN),
-                ..sc.clone()
+            MonteCarlo::builder({
+                let mut s = sc.clone();
+                s.wind.definition = windborne::wind_speed::SpeedDefinition::Ratio(f64::NAN);
+                s
             })
             .build()
         ),
@@ -330,7 +332,7 @@ fn mc_range_error() -> bool {
 #[test]
 fn scenarios_outcomes_and_summaries_round_trip_through_json() {
     let mut sc = kordi_paper_scenario_deg(30.0).unwrap();
-    sc.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
+    sc.targets.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
     let json = serde_json::to_string(&sc).unwrap();
     let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();
     assert_eq!(back, sc);
@@ -343,7 +345,8 @@ fn scenarios_outcomes_and_summaries_round_trip_through_json() {
     for (from, to) in [
         ("\"buildings\"", "\"building\""),
         ("\"air_density\"", "\"air_densty\""),
-        ("\"speed_definition\"", "\"speed_defintion\""),
+        ("\"definition\"", "\"defintion\""),
+        ("\"time_limit\"", "\"time_limt\""),
         ("\"vertical_max\"", "\"vertical\""),
         ("\"eave_height\"", "\"eaves\""),
     ] {
@@ -380,7 +383,7 @@ fn a_scenario_builds_its_flight_and_rejects_bad_parts() {
     let sc = kordi_paper_scenario_deg(30.0).unwrap();
     let mut sim = sc.simulation(windborne::aero::AnalyticPlate::default()).unwrap();
     assert_eq!(sim.planes(), &[20.0, 30.0]);
-    assert_eq!(sim.time_step(), sc.time_step);
+    assert_eq!(sim.time_step(), sc.integration.time_step);
     sim.restart(sc.initial_state, MeanWind::new(41.0), windborne::rng::flight_rng(1, 2))
         .unwrap();
     let by_hand = Simulation::builder()
@@ -395,7 +398,7 @@ fn a_scenario_builds_its_flight_and_rejects_bad_parts() {
         .unwrap();
     assert_eq!(sim.run_to_impact().unwrap(), by_hand);
     let mut bad = sc;
-    bad.time_step = 0.0;
+    bad.integration.time_step = 0.0;
     match bad.simulation(windborne::aero::AnalyticPlate::default()) {
         Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "time_step"),
         other => panic!("{other:?}"),

@@ -13,18 +13,35 @@ fn a_scenario_of_version_0_1_still_reads() {
     let old = include_str!("data/scenario_v0.1.json");
     assert!(old.contains("\"flight_wind_ratio\": 0.8"));
     let sc: Scenario = serde_json::from_str(old).unwrap();
-    assert_eq!(sc.speed_definition, windborne::wind_speed::SpeedDefinition::Ratio(0.8));
+    assert_eq!(sc.wind.definition, windborne::wind_speed::SpeedDefinition::Ratio(0.8));
     assert_eq!(sc.flight_wind_ratio().unwrap(), 0.8);
     let mut expected =
         windborne::scenario::kordi_scenario_with_deg(30.0, windborne::scenario::KordiField::Profile, true).unwrap();
-    expected.speed_definition = windborne::wind_speed::SpeedDefinition::Ratio(0.8);
+    expected.wind.definition = windborne::wind_speed::SpeedDefinition::Ratio(0.8);
     assert_eq!(sc, expected);
-    // written again, it says what V_H is in the new form
+    // written again, it is in typed parts, and says what V_H is in the new form
     let json = serde_json::to_string(&sc).unwrap();
     assert!(
-        json.contains("\"speed_definition\":{\"Ratio\":0.8}") && !json.contains("flight_wind_ratio"),
+        json.contains("\"definition\":{\"Ratio\":0.8}") && !json.contains("flight_wind_ratio"),
         "{json}"
     );
+    let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(value["integration"]["time_step"], 0.05);
+    assert_eq!(value["targets"]["planes"], serde_json::json!([20.0, 30.0]));
+    assert!(value.get("time_step").is_none() && value.get("buildings").is_none());
+    assert_eq!(serde_json::from_str::<Scenario>(&json).unwrap(), sc);
+    // a part and its flat fields together are refused, naming the part
+    let mut mixed = value.clone();
+    mixed["time_step"] = serde_json::json!(0.01);
+    let err = serde_json::from_value::<Scenario>(mixed).unwrap_err().to_string();
+    assert!(
+        err.contains("scenario.integration") && err.contains("one form"),
+        "{err}"
+    );
+    let mut missing = value;
+    missing.as_object_mut().unwrap().remove("targets");
+    let err = serde_json::from_value::<Scenario>(missing).unwrap_err().to_string();
+    assert!(err.contains("scenario.targets") && err.contains("missing"), "{err}");
     let typed = serde_json::to_string(
         &windborne::scenario::KordiSetup::MEAN_WIND_CFD
             .scenario_deg(15.0)
@@ -33,7 +50,7 @@ fn a_scenario_of_version_0_1_still_reads() {
     .unwrap();
     assert!(typed.contains("\"Gust\":{\"duration\":3.0"), "{typed}");
     assert_eq!(
-        serde_json::from_str::<Scenario>(&typed).unwrap().speed_definition,
+        serde_json::from_str::<Scenario>(&typed).unwrap().wind.definition,
         windborne::scenario::KORDI_SPEED
     );
 }
@@ -135,7 +152,7 @@ fn merges_refuse_shards_of_other_runs() {
         energy: vec![],
     };
     let mut with_building = sc.clone();
-    with_building.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
+    with_building.targets.buildings = vec![windborne::targets::Building::kordi(30f64.to_radians())];
     let r = |range: std::ops::Range<u64>| mc(&with_building, 1).run_risk(range, &levels).unwrap().1;
     let joined = r(1000..2048).merge(&r(0..1000)).unwrap();
     assert_eq!(joined.ranges, vec![[0, 2048]]);

@@ -98,7 +98,7 @@ fn paired_monte_carlo_allocations_do_not_grow_with_the_steps() {
     use windborne::scenario::kordi_paper_scenario_deg;
     let run = |h: f64, flights: u64| {
         let mut scenario = kordi_paper_scenario_deg(0.0).unwrap();
-        scenario.time_step = h;
+        scenario.integration.time_step = h;
         let mc = MonteCarlo::builder(scenario)
             .flights(flights)
             .threads(1)

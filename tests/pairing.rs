@@ -18,7 +18,7 @@ use windborne::wind_speed::WindSpeedSampler;
 /// first from `flight_rng(seed, index)`, then the gusts from the same generator.
 fn alone<C: CoefficientModel>(sc: &Scenario, coefficients: C, seed: u64, index: u64) -> (f64, Result<Impact>) {
     let mut rng = flight_rng(seed, index);
-    let v_h = sc.wind_speed.sample_speed(&mut rng);
+    let v_h = sc.wind.speed.sample_speed(&mut rng);
     let mut sim = sc.simulation(coefficients).unwrap();
     let wind = MeanWind {
         reference_speed: v_h,
@@ -127,8 +127,8 @@ fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
     // a building and a window facade (events located per lane), Ornstein–Uhlenbeck gusts
     // (per-lane state), and a coefficient table (the default, scalar `coefficients_pair`).
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.time_limit = 1.6;
-    sc.buildings = vec![Building::new(BuildingSpec {
+    sc.integration.time_limit = 1.6;
+    sc.targets.buildings = vec![Building::new(BuildingSpec {
         centre: DVec3::new(45.0, 0.0, 0.0),
         width: 10.0,
         length: 30.0,
@@ -137,7 +137,7 @@ fn paired_flights_with_failures_targets_tables_and_ou_gusts() {
         ridge_height: 6.0,
     })
     .unwrap()];
-    sc.facades = vec![Facade::new(FacadeSpec {
+    sc.targets.facades = vec![Facade::new(FacadeSpec {
         bottom_centre: DVec3::new(25.0, 0.0, 0.0),
         width: 40.0,
         height: 12.0,
@@ -212,16 +212,16 @@ fn paired_flights_in_every_wind_field() {
     fields.push(custom.into());
     for field in fields {
         let mut sc = kordi_scenario_with_deg(30.0, KordiField::Uniform, true).unwrap();
-        sc.wind_field = field;
+        sc.wind.field = field;
         for lanes in widths() {
             let r = run(&sc, AnalyticPlate::default(), 93, 11, 2, lanes);
             let (landed, _) = check(&sc, AnalyticPlate::default(), 11, &r);
-            assert!(landed > 80, "{:?} {lanes:?}: {landed}", sc.wind_field);
+            assert!(landed > 80, "{:?} {lanes:?}: {landed}", sc.wind.field);
         }
     }
     // gusts from the local turbulence of a field with k and ε: per-lane state and positions
     let mut sc = kordi_scenario_with_deg(30.0, KordiField::Uniform, true).unwrap();
-    sc.wind_field = turbulent.into();
+    sc.wind.field = turbulent.into();
     sc.gust = GustSpec::LocalTurbulence(windborne::gust::LocalTurbulenceGust::isotropic());
     for lanes in widths() {
         let r = run(&sc, AnalyticPlate::default(), 93, 12, 2, lanes);

@@ -13,7 +13,7 @@ use windborne::Error;
 /// downwind: hits on all three.
 fn scenario() -> Scenario {
     let mut sc = kordi_scenario_with_deg(0.0, KordiField::Cfd, true).unwrap();
-    sc.buildings.push(
+    sc.targets.buildings.push(
         Building::new(BuildingSpec {
             centre: DVec3::new(40.0, 0.0, 0.0),
             width: 10.0,
@@ -24,7 +24,7 @@ fn scenario() -> Scenario {
         })
         .unwrap(),
     );
-    sc.facades = vec![Facade::new(FacadeSpec {
+    sc.targets.facades = vec![Facade::new(FacadeSpec {
         bottom_centre: DVec3::new(25.0, 0.0, 0.0),
         width: 30.0,
         height: 10.0,

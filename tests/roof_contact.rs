@@ -200,9 +200,9 @@ fn bad_contact_parameters_are_refused_by_the_builder() {
 /// it comes down on the roof, and bounces and slides under the contact model.
 fn kordi_with_contact(direction_deg: f64) -> Scenario {
     let mut sc = kordi_scenario_with_deg(direction_deg, KordiField::Uniform, true).unwrap();
-    sc.wind_speed =
+    sc.wind.speed =
         windborne::wind_speed::WindSpeedSpec::Gumbel(windborne::wind_speed::Gumbel::from_mean_std(12.0, 1.5).unwrap());
-    sc.roof_contact = Some(RoofContact::new(0.3, 0.5).unwrap());
+    sc.targets.roof_contact = Some(RoofContact::new(0.3, 0.5).unwrap());
     sc
 }
 
@@ -222,16 +222,15 @@ fn monte_carlo_with_roof_contacts_is_bit_identical_for_threads_and_lanes() {
     };
     let reference = run(1, Lanes::One);
     // the contact model is exercised: without it more flights end on the roof
-    let terminal = MonteCarlo::builder(Scenario {
-        roof_contact: None,
-        ..sc.clone()
-    })
-    .flights(300)
-    .seed(5)
-    .build()
-    .unwrap()
-    .run()
-    .unwrap();
+    let mut without = sc.clone();
+    without.targets.roof_contact = None;
+    let terminal = MonteCarlo::builder(without)
+        .flights(300)
+        .seed(5)
+        .build()
+        .unwrap()
+        .run()
+        .unwrap();
     let (with, without) = (reference.summary.totals().tally, terminal.summary.totals().tally);
     assert!(
         without.building_contacts > with.building_contacts,

@@ -61,5 +61,17 @@ fn the_schema_describes_the_serde_form() {
     assert_eq!(state["position"]["maxItems"], 3);
     assert_eq!(state["orientation"]["minItems"], 4);
     // units are in the descriptions (from the types' docs)
-    assert!(props["time_step"]["description"].as_str().unwrap().contains('s'));
+    let integration = &defs["IntegrationParameters"]["properties"];
+    assert!(integration["time_step"]["description"].as_str().unwrap().contains("s."));
+    // the parts are required, and the flat form of versions up to 0.2 is not described
+    let required: Vec<&str> = schema["required"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .collect();
+    for part in ["wind", "integration", "targets", "flights"] {
+        assert!(required.contains(&part), "{part}: {required:?}");
+    }
+    assert!(!props.contains_key("time_step"));
 }

@@ -90,7 +90,7 @@ fn calibration_recovers_known_gust_factors_from_synthetic_targets() {
 #[test]
 fn calibration_recovers_a_known_flight_wind_ratio_and_refines() {
     let mut truth_sc = with_gusts(0.3, 0.6);
-    truth_sc.speed_definition = windborne::wind_speed::SpeedDefinition::Ratio(0.8);
+    truth_sc.wind.definition = windborne::wind_speed::SpeedDefinition::Ratio(0.8);
     let truth = MonteCarlo::builder(truth_sc)
         .flights(4000)
         .seed(5)

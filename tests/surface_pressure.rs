@@ -111,7 +111,7 @@ fn an_uneven_roof_pressure_turns_the_panel() {
 #[test]
 fn loaded_monte_carlo_is_reproducible_across_lanes_and_threads() {
     let mut sc = kordi_scenario_with_deg(30.0, KordiField::Cfd, true).unwrap();
-    sc.surface_pressure = Some(kordi_roof_pressure_deg(30.0, KORDI_INTERNAL_CP).unwrap());
+    sc.wind.surface_pressure = Some(kordi_roof_pressure_deg(30.0, KORDI_INTERNAL_CP).unwrap());
     let run = |lanes: Lanes, threads: usize| {
         MonteCarlo::builder(sc.clone())
             .flights(64)
@@ -130,7 +130,7 @@ fn loaded_monte_carlo_is_reproducible_across_lanes_and_threads() {
     }
     // and the load changes the flights
     let mut plain = sc.clone();
-    plain.surface_pressure = None;
+    plain.wind.surface_pressure = None;
     let c = MonteCarlo::builder(plain)
         .flights(64)
         .seed(9)
@@ -162,7 +162,7 @@ fn the_committed_roof_maps_are_sane() {
 #[test]
 fn a_scenario_with_the_load_round_trips_and_typos_are_refused() {
     let mut sc = kordi_scenario_with_deg(0.0, KordiField::Uniform, true).unwrap();
-    sc.surface_pressure =
+    sc.wind.surface_pressure =
         Some(SurfacePressureLoad::new(Building::kordi(0.0), uniform_map(-0.5), 0.18, &sc.plate).unwrap());
     let json = serde_json::to_string(&sc).unwrap();
     let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();

@@ -202,7 +202,7 @@ fn facades_record_passes_without_ending_the_flight() {
 #[test]
 fn wide_wall_is_always_hit_far_wall_never() {
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.buildings = vec![Building::new(BuildingSpec {
+    sc.targets.buildings = vec![Building::new(BuildingSpec {
         centre: DVec3::new(30.0, 0.0, 0.0),
         width: 4.0,
         length: 2000.0,
@@ -233,7 +233,7 @@ fn wide_wall_is_always_hit_far_wall_never() {
     // momentum exceedance at 0 is 1, beyond every hit is 0
     let ex = hits.momentum_exceedance(&[0.0, 1e9]);
     assert_eq!((ex[0].given_hit, ex[1].given_hit), (1.0, 0.0));
-    sc.buildings = vec![Building::new(BuildingSpec {
+    sc.targets.buildings = vec![Building::new(BuildingSpec {
         centre: DVec3::new(5000.0, 0.0, 0.0),
         width: 4.0,
         length: 20.0,
@@ -255,7 +255,7 @@ fn wide_wall_is_always_hit_far_wall_never() {
 #[test]
 fn facade_probabilities_from_a_run() {
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.facades = vec![Facade::new(FacadeSpec {
+    sc.targets.facades = vec![Facade::new(FacadeSpec {
         bottom_centre: DVec3::new(20.0, -1000.0, 0.0),
         width: 1e4,
         height: 1e4,
@@ -353,7 +353,7 @@ fn start_inside_a_building_and_bad_targets_are_errors() {
 fn source_building_as_target_catches_panels_falling_back() {
     // At 90° (wind along the ridge) Kordi et al. saw panels land back on the roof.
     let mut sc = kordi_paper_scenario_deg(90.0).unwrap();
-    sc.buildings = vec![Building::kordi(90f64.to_radians())];
+    sc.targets.buildings = vec![Building::kordi(90f64.to_radians())];
     let run = MonteCarlo::builder(sc.clone())
         .flights(300)
         .seed(9)
@@ -371,7 +371,7 @@ fn source_building_as_target_catches_panels_falling_back() {
     // checked against the outcomes one by one, not only against the tally: at 90° a good part
     // of the panels come down on their own roof, every contact lies on the building's
     // surface, on a roof face, and carries the outcome's own momentum
-    let building = &sc.buildings[0];
+    let building = &sc.targets.buildings[0];
     let on_it: Vec<_> = run.outcomes.iter().filter(|o| !o.surface.is_ground()).collect();
     assert_eq!(hits.hit.hits as usize, on_it.len());
     assert!(on_it.len() > 30, "{} contacts", on_it.len());

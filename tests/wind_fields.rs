@@ -276,14 +276,14 @@ fn bad_fields_are_typed_errors() {
 fn bad_field_json_is_refused() {
     // scenario JSON: unknown fields in a profile, and a gridded field whose file is missing
     let mut sc = kordi_paper_scenario_deg(0.0).unwrap();
-    sc.wind_field = KordiField::Profile.field(0.0).unwrap();
+    sc.wind.field = KordiField::Profile.field(0.0).unwrap();
     let json = serde_json::to_string(&sc).unwrap();
     let back: windborne::scenario::Scenario = serde_json::from_str(&json).unwrap();
     assert_eq!(back, sc);
     let typo = json.replace("\"reference_height\"", "\"reference_heigth\"");
     assert!(serde_json::from_str::<windborne::scenario::Scenario>(&typo).is_err());
     let missing = json.replace(
-        &serde_json::to_string(&sc.wind_field).unwrap(),
+        &serde_json::to_string(&sc.wind.field).unwrap(),
         r#"{"Gridded":{"file":"/nonexistent/kordi.wbg.gz"}}"#,
     );
     let err = serde_json::from_str::<windborne::scenario::Scenario>(&missing).unwrap_err();

@@ -50,17 +50,17 @@ impl ScenarioArgs {
             "paper" => kordi_paper_scenario_deg(dir)?,
             "grid-wake" => {
                 let mut sc = kordi_scenario_with_deg(dir, KordiField::PrimeWake, true)?;
-                let WindFieldSpec::Wake(w) = &sc.wind_field else {
+                let WindFieldSpec::Wake(w) = &sc.wind.field else {
                     unreachable!("a PRIME-wake preset")
                 };
                 let (x, y, z) = cfd_like_axes();
-                sc.wind_field = kordi_placed_grid(GriddedField::sample(w, x, y, z, 0.0)?)?.into();
+                sc.wind.field = kordi_placed_grid(GriddedField::sample(w, x, y, z, 0.0)?)?.into();
                 sc
             }
             other => match other.strip_prefix("grid:") {
                 Some(file) => {
                     let mut sc = kordi_scenario_with_deg(dir, KordiField::Uniform, true)?;
-                    sc.wind_field = WindFieldSpec::Gridded(kordi_placed_grid(GriddedField::load(file)?)?);
+                    sc.wind.field = WindFieldSpec::Gridded(kordi_placed_grid(GriddedField::load(file)?)?);
                     sc
                 }
                 None => {
@@ -72,8 +72,8 @@ impl ScenarioArgs {
             },
         };
         match self.building.as_str() {
-            "yes" if sc.buildings.is_empty() => sc.buildings = vec![Building::kordi(dir.to_radians())],
-            "no" => sc.buildings.clear(),
+            "yes" if sc.targets.buildings.is_empty() => sc.targets.buildings = vec![Building::kordi(dir.to_radians())],
+            "no" => sc.targets.buildings.clear(),
             _ => {}
         }
         match self.gust.as_str() {
@@ -83,13 +83,13 @@ impl ScenarioArgs {
             _ => {}
         }
         match self.speed.as_str() {
-            "mean" => sc.speed_definition = SpeedDefinition::Mean,
-            "gust" => sc.speed_definition = KORDI_SPEED,
+            "mean" => sc.wind.definition = SpeedDefinition::Mean,
+            "gust" => sc.wind.definition = KORDI_SPEED,
             _ => {}
         }
         match self.roof_contact.as_str() {
-            "bounce" => sc.roof_contact = Some(RoofContact::KORDI),
-            "end" => sc.roof_contact = None,
+            "bounce" => sc.targets.roof_contact = Some(RoofContact::KORDI),
+            "end" => sc.targets.roof_contact = None,
             _ => {}
         }
         Ok(sc)

@@ -46,7 +46,7 @@ struct Case {
 
 fn run(sc: &Scenario, seed: u64) -> Result<MonteCarloRun, windborne::Error> {
     let mut sc = sc.clone();
-    sc.planes = PLANES.to_vec();
+    sc.targets.planes = PLANES.to_vec();
     MonteCarlo::builder(sc).seed(seed).build()?.run()
 }
 
@@ -163,14 +163,12 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
         local.gust = GustSpec::LocalTurbulence(LocalTurbulenceGust::isotropic());
         let suction = |sc: &Scenario, internal_cp: f64| -> windborne::Result<Scenario> {
             let mut sc = sc.clone();
-            sc.surface_pressure = Some(kordi_roof_pressure_deg(dir, internal_cp)?);
+            sc.wind.surface_pressure = Some(kordi_roof_pressure_deg(dir, internal_cp)?);
             Ok(sc)
         };
         let mean_wind_cfd = KordiSetup::MEAN_WIND_CFD.scenario_deg(dir)?;
-        let mean_wind_uniform = Scenario {
-            speed_definition: KORDI_SPEED,
-            ..base.clone()
-        };
+        let mut mean_wind_uniform = base.clone();
+        mean_wind_uniform.wind.definition = KORDI_SPEED;
         let cfd_suction = suction(&cfd, KORDI_INTERNAL_CP)?;
         let local_suction = suction(&local, KORDI_INTERNAL_CP)?;
         let targets = TargetStats::from(wind_tunnel_targets_deg(dir).expect("tabulated"));
@@ -246,7 +244,7 @@ fn validate() -> Result<(), Box<dyn std::error::Error>> {
         }
         for reach in REACHES {
             let mut sc = local_suction.clone();
-            if let Some(p) = sc.surface_pressure.as_mut() {
+            if let Some(p) = sc.wind.surface_pressure.as_mut() {
                 p.reach = reach;
             }
             let t = run(&sc, seed + 1)?.summary.totals();

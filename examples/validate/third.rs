@@ -88,7 +88,7 @@ fn changes(dir: f64) -> windborne::Result<Vec<(String, Scenario)>> {
         let mut sc = j.clone();
         let mut load = kordi_roof_pressure_deg(dir, internal_cp)?;
         load.reach = reach;
-        sc.surface_pressure = Some(load);
+        sc.wind.surface_pressure = Some(load);
         Ok(sc)
     };
     Ok(vec![
@@ -160,10 +160,8 @@ pub fn per_direction(dir: f64, seed: u64, out: &mut ThirdRound) -> windborne::Re
     }
     let j = KordiSetup::MEAN_WIND_CFD.scenario_deg(dir)?;
     for (k, g) in GUST_FACTORS.into_iter().enumerate() {
-        let sc = Scenario {
-            speed_definition: SpeedDefinition::Ratio(1.0 / g),
-            ..j.clone()
-        };
+        let mut sc = j.clone();
+        sc.wind.definition = SpeedDefinition::Ratio(1.0 / g);
         push(
             &mut out.gust_factors,
             k,
@@ -172,10 +170,8 @@ pub fn per_direction(dir: f64, seed: u64, out: &mut ThirdRound) -> windborne::Re
         );
     }
     for (k, (e, mu)) in CONTACTS.into_iter().enumerate() {
-        let sc = Scenario {
-            roof_contact: Some(RoofContact::new(e, mu)?),
-            ..j.clone()
-        };
+        let mut sc = j.clone();
+        sc.targets.roof_contact = Some(RoofContact::new(e, mu)?);
         push(
             &mut out.contacts,
             k,

@@ -44,7 +44,7 @@ fn scenario(json: &str) -> PyResult<Scenario> {
 fn scenario_on(json: &str, wind_grid: Option<&grid::WindGrid>) -> PyResult<Scenario> {
     let mut sc = parse_scenario(json)?;
     if let Some(g) = wind_grid {
-        sc.wind_field = windborne::wind::WindFieldSpec::Gridded(g.field.clone());
+        sc.wind.field = windborne::wind::WindFieldSpec::Gridded(g.field.clone());
     }
     sc.validate().map_err(err)?;
     Ok(sc)

@@ -24,7 +24,7 @@ def test_a_uniform_grid_flies_as_the_uniform_wind():
     # flights flies them alike (the tricubic interpolant of a constant is that constant, up to
     # rounding), and a grid of zeros drops every panel close to where it starts
     sc = w.kordi_scenario_deg(0.0)
-    assert sc["wind_field"] == "Uniform"
+    assert sc["wind"]["field"] == "Uniform"
     a = w.run_outcomes(sc, 256, seed=7)
     b = w.run_outcomes(sc, 256, seed=7, wind_grid=uniform())
     np.testing.assert_allclose(b["x"], a["x"], rtol=1e-9, atol=1e-9)

@@ -29,7 +29,8 @@ def test_mistakes_the_schema_sees_are_refused_by_it_and_by_the_crate():
     typo = dict(good, time_stpe=0.01)
     wrong_type = copy.deepcopy(good)
     wrong_type["initial_state"]["position"] = [0.6, 7.56]  # two coordinates
-    text = dict(good, time_step="0.05")
+    text = copy.deepcopy(good)
+    text["integration"]["time_step"] = "0.05"
     for bad in (typo, wrong_type, text):
         with pytest.raises(jsonschema.ValidationError):
             jsonschema.validate(bad, schema)

@@ -16,17 +16,31 @@ def paper(direction=0.0):
 
 def test_presets_and_scenarios_round_trip():
     sc = w.kordi_scenario_deg(30.0)
-    assert sc["buildings"] and sc["wind_field"] == "Uniform"
+    assert sc["targets"]["buildings"] and sc["wind"]["field"] == "Uniform"
     assert w.check_scenario(sc) == sc
-    assert not paper()["buildings"]
+    assert not paper()["targets"]["buildings"]
     # the serde form is plain JSON: a modified dict is a new scenario
-    sc["time_step"] = 0.01
-    assert w.check_scenario(sc)["time_step"] == 0.01
+    sc["integration"]["time_step"] = 0.01
+    assert w.check_scenario(sc)["integration"]["time_step"] == 0.01
+
+
+def test_a_flat_scenario_dict_of_version_0_2_is_still_read():
+    # the scenario is in typed parts; a dict with every setting at the top level (the form of
+    # versions up to 0.2) is read as the same scenario, and a mix of the two forms is refused
+    sc = w.kordi_scenario_deg(30.0)
+    flat = {k: v for k, v in sc.items() if k not in ("wind", "integration", "targets")}
+    flat.update(wind_speed=sc["wind"]["speed"], speed_definition=sc["wind"]["definition"])
+    flat.update(wind_field=sc["wind"]["field"], **sc["integration"], **sc["targets"])
+    assert "time_step" in flat and "buildings" in flat
+    assert w.check_scenario(flat) == sc
+    mixed = dict(sc, time_step=0.01)
+    with pytest.raises(w.WindborneError, match="scenario.integration"):
+        w.check_scenario(mixed)
 
 
 def test_errors_are_python_exceptions_with_the_crates_messages():
     sc = paper()
-    sc["time_step"] = -1.0
+    sc["integration"]["time_step"] = -1.0
     with pytest.raises(w.WindborneError, match="time_step"):
         w.check_scenario(sc)
     with pytest.raises(w.WindborneError, match="unknown field"):
@@ -138,7 +152,7 @@ def test_dask_local_cluster_is_bit_identical_to_one_process():
 def test_plates_and_buildings_are_dicts_of_the_serde_form():
     sc = paper()
     # a wall 32 m downwind, taller and wider than any flight: every panel hits it
-    sc["buildings"] = [
+    sc["targets"]["buildings"] = [
         {"centre": [32.0, 0.0, 0.0], "width": 4.0, "length": 2000.0, "heading": 0.0, "eave_height": 500.0, "ridge_height": 500.0}
     ]
     run = w.run_outcomes(sc, 50, seed=1)
@@ -154,7 +168,7 @@ def test_plates_and_buildings_are_dicts_of_the_serde_form():
     with pytest.raises(w.WindborneError, match="l_x"):
         w.check_scenario(thick)
     bad = paper()
-    bad["buildings"] = [dict(sc["buildings"][0], ridge_height=1.0)]
+    bad["targets"]["buildings"] = [dict(sc["targets"]["buildings"][0], ridge_height=1.0)]
     with pytest.raises(w.WindborneError, match="ridge_height"):
         w.check_scenario(bad)
 
@@ -171,8 +185,8 @@ def test_the_installed_wheel_is_what_is_tested():
 def test_the_cfd_presets_need_no_repository():
     # the CFD grids are compiled into the package: no file is read, wherever it is installed
     sc = w.kordi_scenario_deg(30.0, field="cfd")
-    assert sc["wind_field"]["Gridded"]["builtin"] == "kordi_30"
-    assert "file" not in sc["wind_field"]["Gridded"]
+    assert sc["wind"]["field"]["Gridded"]["builtin"] == "kordi_30"
+    assert "file" not in sc["wind"]["field"]["Gridded"]
     t = w.run_summary(sc, 200, seed=1).totals()["tally"]
     assert t["flights"] == 200 and t["landed"] + t["time_limit"] + t["non_finite"] == 200
 
@@ -192,7 +206,7 @@ def test_angles_carry_their_unit_and_are_range_checked():
         w.kordi_scenario_deg("30")
     # a building heading given in degrees is refused, naming the field
     sc = w.kordi_scenario_deg(30.0)
-    sc["buildings"][0]["heading"] = -30.0
+    sc["targets"]["buildings"][0]["heading"] = -30.0
     with pytest.raises(w.WindborneError, match="building.heading"):
         w.check_scenario(sc)
     # so is a start spinning at 360 (degrees per second meant) with h = 0.05 s
@@ -204,28 +218,28 @@ def test_angles_carry_their_unit_and_are_range_checked():
 
 def test_the_third_round_setup_is_reachable():
     sc = w.kordi_scenario_deg(45.0, setup="mean-wind-cfd")
-    assert sc["speed_definition"]["Gust"]["duration"] == 3.0
-    assert sc["roof_contact"] == {"restitution": 0.0, "friction": 0.5}
+    assert sc["wind"]["definition"]["Gust"]["duration"] == 3.0
+    assert sc["targets"]["roof_contact"] == {"restitution": 0.0, "friction": 0.5}
     assert sc["gust"] == {"LocalTurbulence": sc["gust"]["LocalTurbulence"]}
     custom = w.kordi_scenario_deg(
         0.0,
         setup={"field": "Uniform", "source_building": False, "speed": "Mean", "gusts": "None", "roof_contact": None},
     )
-    assert custom["gust"] == "None" and not custom["buildings"]
+    assert custom["gust"] == "None" and not custom["targets"]["buildings"]
     # with no options: the crate's default preset (uniform wind, building, V_H a 3-s gust, no gusts)
     default = w.kordi_scenario_deg(30.0)
     assert default == w.kordi_scenario_deg(30.0, setup="mean-wind-uniform")
-    assert default["gust"] == "None" and default["buildings"] and default["wind_field"] == "Uniform"
-    assert default["speed_definition"]["Gust"]["duration"] == 3.0
+    assert default["gust"] == "None" and default["targets"]["buildings"] and default["wind"]["field"] == "Uniform"
+    assert default["wind"]["definition"]["Gust"]["duration"] == 3.0
     # a field named: the paper's model in it (V_H the mean wind, the paper's gusts)
     named = w.kordi_scenario_deg(30.0, field="uniform")
-    assert named["speed_definition"] == "Mean" and "Uniform" in named["gust"]
+    assert named["wind"]["definition"] == "Mean" and "Uniform" in named["gust"]
 
 
 def test_scenario_dicts_take_numpy_and_name_their_bad_values_by_path():
     sc = paper()
     sc["initial_state"]["position"] = np.array(sc["initial_state"]["position"], dtype=np.float32)
-    sc["time_step"] = np.float64(0.05)
+    sc["integration"]["time_step"] = np.float64(0.05)
     sc["flights"] = np.int64(100)
     assert w.check_scenario(sc)["flights"] == 100
     # NaN: named by its path, before any JSON is made
@@ -263,7 +277,7 @@ def test_merges_refuse_shards_of_other_runs():
 
 def test_a_flight_stepped_from_python_is_the_flight_flown_alone():
     sc = paper(30.0)
-    sc["planes"] = [10.0]
+    sc["targets"]["planes"] = [10.0]
     alone = w.fly(sc, seed=5, index=7)
     s = w.Stepper(sc, seed=5, index=7)
     assert s.wind_speed == alone.wind_speed and not s.finished and s.impact is None
@@ -276,14 +290,15 @@ def test_a_flight_stepped_from_python_is_the_flight_flown_alone():
     assert events.count("crossed") == 1  # the plane at x = 10 m, crossed once
     assert s.impact == alone.impact
     np.testing.assert_array_equal(np.array(positions[:-1]), alone.position[: len(positions) - 1])
-    assert s.time == pytest.approx(alone.t[-1], abs=sc["time_step"])
+    assert s.time == pytest.approx(alone.t[-1], abs=sc["integration"]["time_step"])
     q = s.state["quaternion"]
     assert q.shape == (4,) and q[0] >= 0.0 and abs(np.linalg.norm(q) - 1.0) < 1e-12
     # a step after the impact is an error, not a silent no-op
     with pytest.raises(w.WindborneError, match="(?i)impact|finished|ended"):
         s.step()
+    sc["integration"]["time_step"] = 0.0
     with pytest.raises(w.WindborneError, match="time_step"):
-        w.Stepper(dict(sc, time_step=0.0))
+        w.Stepper(sc)
 
 
 def test_a_coefficient_table_from_numpy_csv_or_a_file_flies_the_same(tmp_path):

@@ -87,8 +87,8 @@ impl<G: ParallelGust> MonteCarlo<AnalyticPlate, WindSpeedSpec, G> {
     pub fn builder(scenario: Scenario<G>) -> MonteCarloBuilder<AnalyticPlate, WindSpeedSpec, G> {
         MonteCarloBuilder {
             inner: MonteCarlo {
-                flights: scenario.flights as u64,
-                wind_speed: scenario.wind_speed,
+                flights: scenario.flights,
+                wind_speed: scenario.wind.speed,
                 scenario,
                 seed: 0,
                 coefficients: AnalyticPlate::default(),
@@ -161,7 +161,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarloBuilde
         }
     }
     /// V_H from any sampler (e.g. [`FromDistribution`] around a `rand` distribution), in place
-    /// of the scenario's [`wind_speed`](Scenario::wind_speed), which is then not flown (and not
+    /// of the scenario's [`wind.speed`](crate::scenario::WindSetup::speed), which is then not flown (and not
     /// validated): [`MonteCarlo::wind_speed`] is the sampler flown.
     pub fn wind_speed_sampler<W2: WindSpeedSampler>(self, sampler: W2) -> MonteCarloBuilder<C, W2, G> {
         MonteCarloBuilder {

@@ -197,7 +197,7 @@ impl<X> Summarised for Record<X> {
 }
 
 impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W, G> {
-    /// The scenario flown. Its [`wind_speed`](Scenario::wind_speed) is the V_H distribution
+    /// The scenario flown. Its [`wind.speed`](crate::scenario::WindSetup::speed) is the V_H distribution
     /// flown unless [`wind_speed_sampler`](MonteCarloBuilder::wind_speed_sampler) replaced it;
     /// [`wind_speed`](Self::wind_speed) is always the one flown.
     pub fn scenario(&self) -> &Scenario<G> {
@@ -348,7 +348,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
     ) -> Result<()> {
         // the kind of field is chosen once per run: each lane loop holds one copy of the step
         let sc = &self.scenario;
-        with_mean_kind!(sc.surface_pressure.is_some(), sc.wind_field, M => self.drive_in::<T, M>(range, summary, make, consume))
+        with_mean_kind!(sc.wind.surface_pressure.is_some(), sc.wind.field, M => self.drive_in::<T, M>(range, summary, make, consume))
     }
 
     /// [`drive`](Self::drive) with the mean wind evaluated by `M`.

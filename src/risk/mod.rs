@@ -86,7 +86,7 @@ pub enum Target {
     Building(usize),
     /// Facade `i` of the scenario (a flight's first inbound pass through it).
     Facade(usize),
-    /// Custom target `i` of the scenario's `custom_targets`: a flight's contact with a
+    /// Custom target `i` of the scenario's `targets.custom`: a flight's contact with a
     /// [`Terminal`](crate::targets::Terminal), or its first inbound pass through a
     /// [`Recorder`](crate::targets::Recorder).
     Custom(usize),
@@ -123,7 +123,7 @@ impl Target {
 ///     eave_height: 500.0,
 ///     ridge_height: 500.0,
 /// };
-/// sc.buildings = vec![Building::new(wall)?];
+/// sc.targets.buildings = vec![Building::new(wall)?];
 /// let run = MonteCarlo::builder(sc.clone()).flights(200).seed(1).build()?.run()?;
 /// let wall = TargetHits::building(&sc, &run, 0)?;
 /// assert_eq!(wall.hit.hits, 200);
@@ -223,7 +223,7 @@ impl TargetHits {
     /// [`Error::InvalidParameter`] naming `building` when the scenario has no such building
     /// (an index that silently gave 0 hits before).
     pub fn building(scenario: &Scenario, run: &MonteCarloRun, building: usize) -> Result<Self> {
-        check_index("building", building, scenario.buildings.len())?;
+        check_index("building", building, scenario.targets.buildings.len())?;
         let impacts = run
             .outcomes
             .iter()
@@ -249,7 +249,7 @@ impl TargetHits {
     /// # Errors
     /// [`Error::InvalidParameter`] naming `facade` when the scenario has no such facade.
     pub fn facade(scenario: &Scenario, run: &MonteCarloRun, facade: usize) -> Result<Self> {
-        check_index("facade", facade, scenario.facades.len())?;
+        check_index("facade", facade, scenario.targets.facades.len())?;
         let mass = scenario.plate.mass();
         let impacts = run
             .outcomes
@@ -280,9 +280,9 @@ impl TargetHits {
     /// # Errors
     /// [`Error::InvalidParameter`] naming `custom_target` when the scenario has no such target.
     pub fn custom(scenario: &Scenario, run: &MonteCarloRun, target: usize) -> Result<Self> {
-        check_index("custom_target", target, scenario.custom_targets.len())?;
+        check_index("custom_target", target, scenario.targets.custom.len())?;
         let mass = scenario.plate.mass();
-        let terminal = scenario.custom_targets[target].is_terminal();
+        let terminal = scenario.targets.custom[target].is_terminal();
         let impacts = run
             .outcomes
             .iter()

@@ -285,16 +285,16 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
     pub fn run_risk(&self, range: Range<u64>, levels: &RiskLevels) -> Result<(Summary, RiskCounts)> {
         levels.validate()?;
         let sc = self.scenario();
-        let (buildings, facades, mass) = (sc.buildings.len(), sc.facades.len(), sc.plate.mass());
+        let (buildings, facades, mass) = (sc.targets.buildings.len(), sc.targets.facades.len(), sc.plate.mass());
         let custom = buildings + facades;
         let mut counts = RiskCounts::new(
-            [buildings, facades, sc.custom_targets.len()],
+            [buildings, facades, sc.targets.custom.len()],
             levels.clone(),
             self.key(),
             &range,
         );
-        let recorders: Vec<usize> = (0..sc.custom_targets.len())
-            .filter(|&k| !sc.custom_targets[k].is_terminal())
+        let recorders: Vec<usize> = (0..sc.targets.custom.len())
+            .filter(|&k| !sc.targets.custom[k].is_terminal())
             .collect();
         let summary = self.run_records(
             range,

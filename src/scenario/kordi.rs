@@ -1,7 +1,7 @@
 //! Kordi et al. (2010) roof-panel scenarios and wind-tunnel targets (docs/MODEL.md §7).
 
 use super::setup::KordiSetup;
-use super::Scenario;
+use super::{Scenario, WindSetup};
 use crate::error::{finite, Error, Result};
 use crate::geometry::rotate_y;
 use crate::gust::{GustSpec, StagePattern, UniformGust};
@@ -423,10 +423,13 @@ pub fn kordi_paper_scenario_deg(direction_deg: f64) -> Result<Scenario> {
         name: format!("Kordi et al. (2010) roof panel, θ_w = {direction_deg}°"),
         plate: Plate::roof_sheathing(),
         initial_state: start_state(direction_deg.to_radians()),
-        wind_speed: WindSpeedSpec::Gumbel(Gumbel::from_mean_std(row.speed_mean, row.speed_std)?),
-        speed_definition: SpeedDefinition::Mean,
+        wind: WindSetup {
+            speed: WindSpeedSpec::Gumbel(Gumbel::from_mean_std(row.speed_mean, row.speed_std)?),
+            definition: SpeedDefinition::Mean,
+            ..WindSetup::default()
+        },
         gust: GustSpec::Uniform(UniformGust::new(dv, dw, StagePattern::default())?),
-        flights: row.flights,
+        flights: row.flights as u64,
         ..Scenario::default()
     })
 }
@@ -440,9 +443,9 @@ pub fn kordi_paper_scenario_deg(direction_deg: f64) -> Result<Scenario> {
 /// Those of [`kordi_paper_scenario_deg`] and [`KordiField::field`].
 pub fn kordi_scenario_with_deg(direction_deg: f64, field: KordiField, source_building: bool) -> Result<Scenario> {
     let mut sc = kordi_paper_scenario_deg(direction_deg)?;
-    sc.wind_field = field.field(direction_deg)?;
+    sc.wind.field = field.field(direction_deg)?;
     if source_building {
-        sc.buildings = vec![Building::kordi(direction_deg.to_radians())];
+        sc.targets.buildings = vec![Building::kordi(direction_deg.to_radians())];
     }
     sc.name = format!(
         "Kordi et al. (2010) roof panel, θ_w = {direction_deg}°, {} wind{}",

@@ -91,7 +91,7 @@ mod tests {
                 (a.initial_state.position - b.initial_state.position).length() < 1e-12,
                 "{deg}°"
             );
-            assert_eq!(a.wind_speed, b.wind_speed, "{deg}°");
+            assert_eq!(a.wind.speed, b.wind.speed, "{deg}°");
             assert_eq!(a.gust, b.gust, "{deg}°");
         }
         for deg in CFD_DIRECTIONS_DEG {
@@ -101,8 +101,8 @@ mod tests {
         }
         let p = kordi_paper_scenario(0.5).unwrap();
         assert_eq!(
-            p.wind_speed,
-            kordi_paper_scenario_deg(0.5f64.to_degrees()).unwrap().wind_speed
+            p.wind.speed,
+            kordi_paper_scenario_deg(0.5f64.to_degrees()).unwrap().wind.speed
         );
         assert!(kordi_scenario_with(-0.5, KordiField::PrimeWake, true).is_ok());
     }

@@ -107,12 +107,12 @@ impl KordiSetup {
     /// when they are invalid.
     pub fn scenario_deg(&self, direction_deg: f64) -> Result<Scenario> {
         let mut sc = kordi_paper_scenario_deg(direction_deg)?;
-        sc.wind_field = self.field.field(direction_deg)?;
+        sc.wind.field = self.field.field(direction_deg)?;
         if self.source_building {
-            sc.buildings = vec![Building::kordi(direction_deg.to_radians())];
+            sc.targets.buildings = vec![Building::kordi(direction_deg.to_radians())];
         }
         self.speed.validate()?;
-        sc.speed_definition = self.speed;
+        sc.wind.definition = self.speed;
         match self.gusts {
             KordiGusts::PaperUniform => {}
             KordiGusts::LocalTurbulence => sc.gust = GustSpec::LocalTurbulence(LocalTurbulenceGust::isotropic()),
@@ -124,7 +124,7 @@ impl KordiSetup {
         if let Some(c) = self.roof_contact {
             c.validate()?;
         }
-        sc.roof_contact = self.roof_contact;
+        sc.targets.roof_contact = self.roof_contact;
         sc.name = format!(
             "Kordi et al. (2010) roof panel, θ_w = {direction_deg}°, {} wind{}{}{}{}",
             self.field.name(),
@@ -192,10 +192,10 @@ mod tests {
             ..KordiSetup::MEAN_WIND_CFD
         };
         let sc = setup.scenario_deg(30.0).unwrap();
-        assert_eq!(sc.speed_definition, KORDI_SPEED);
+        assert_eq!(sc.wind.definition, KORDI_SPEED);
         assert_eq!(sc.gust, GustSpec::None);
-        assert_eq!(sc.roof_contact, Some(RoofContact::KORDI));
-        assert_eq!(sc.buildings.len(), 1);
+        assert_eq!(sc.targets.roof_contact, Some(RoofContact::KORDI));
+        assert_eq!(sc.targets.buildings.len(), 1);
         let bad = KordiSetup {
             roof_contact: Some(RoofContact {
                 restitution: -1.0,

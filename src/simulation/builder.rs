@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::gust::{GustModel, NoGust};
 use crate::plate::Plate;
 use crate::rng::{flight_rng, FlightRng};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, Targets, WindSetup};
 use crate::state::RigidState;
 use crate::targets::{Building, CustomTarget, Facade};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindFieldSpec};
@@ -22,7 +22,7 @@ use std::sync::Arc;
 /// setter is optional except [`initial_state`](Self::initial_state) for the former;
 /// [`build`](Self::build) validates, once.
 ///
-/// The flight's V_H is the scenario's [`wind_speed`](Scenario::wind_speed): the fixed value
+/// The flight's V_H is the scenario's [`wind.speed`](crate::scenario::WindSetup::speed): the fixed value
 /// of [`wind_speed`](Self::wind_speed) (default 0: still air), or a draw from a distribution
 /// with the flight's RNG, as the Monte Carlo engine draws it.
 #[derive(Debug, Clone)]
@@ -39,8 +39,11 @@ impl Default for SimulationBuilder {
         Self {
             scenario: Scenario {
                 name: "simulation".into(),
-                wind_speed: WindSpeedSpec::Fixed(0.0),
-                planes: Vec::new(),
+                wind: WindSetup {
+                    speed: WindSpeedSpec::Fixed(0.0),
+                    ..WindSetup::default()
+                },
+                targets: Targets::default(),
                 ..Scenario::default()
             }
             .with_gust(NoGust),
@@ -101,11 +104,9 @@ impl<G: GustModel + Clone> Scenario<G> {
     /// The Monte Carlo engine's prototype flight: V_H = 0 (each flight's V_H is drawn when it
     /// is restarted), so that building it checks everything but the per-flight time-step limit.
     pub(crate) fn prototype<C: CoefficientModel>(&self, coefficients: C) -> Result<Simulation<G, C>> {
-        Scenario {
-            wind_speed: WindSpeedSpec::Fixed(0.0),
-            ..self.clone()
-        }
-        .simulation(coefficients)
+        let mut prototype = self.clone();
+        prototype.wind.speed = WindSpeedSpec::Fixed(0.0);
+        prototype.simulation(coefficients)
     }
 }
 
@@ -136,13 +137,13 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     }
     /// V_H, the reference wind speed, m/s (default 0: still air). The mean wind is r V_H.
     pub fn wind_speed(mut self, v_h: f64) -> Self {
-        self.scenario.wind_speed = WindSpeedSpec::Fixed(v_h);
+        self.scenario.wind.speed = WindSpeedSpec::Fixed(v_h);
         self
     }
     /// What V_H is (default [`SpeedDefinition::Mean`], r = 1): see
-    /// [`Scenario::speed_definition`].
+    /// [`WindSetup::definition`](crate::scenario::WindSetup::definition).
     pub fn speed_definition(mut self, definition: SpeedDefinition) -> Self {
-        self.scenario.speed_definition = definition;
+        self.scenario.wind.definition = definition;
         self
     }
     /// A stated flight-wind ratio r = U_x / V_H: the same as
@@ -156,8 +157,8 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     }
     /// Mean wind (V_H and a stated r together).
     pub fn mean_wind(mut self, wind: MeanWind) -> Self {
-        self.scenario.wind_speed = WindSpeedSpec::Fixed(wind.reference_speed);
-        self.scenario.speed_definition = SpeedDefinition::Ratio(wind.flight_wind_ratio);
+        self.scenario.wind.speed = WindSpeedSpec::Fixed(wind.reference_speed);
+        self.scenario.wind.definition = SpeedDefinition::Ratio(wind.flight_wind_ratio);
         self
     }
     /// The mean wind field's shape (default [`WindFieldSpec::Uniform`], the paper's wind):
@@ -166,14 +167,14 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     /// [`BuildingWake`](crate::wind::BuildingWake), a [`GriddedField`](crate::wind::GriddedField)
     /// or an `Arc<dyn WindField>`.
     pub fn wind_field(mut self, field: impl Into<WindFieldSpec>) -> Self {
-        self.scenario.wind_field = field.into();
+        self.scenario.wind.field = field.into();
         self
     }
     /// The roof's surface-pressure load near a building ([`SurfacePressureLoad`], a model
     /// extension; default none). A flight with it is stepped one at a time, also in the
     /// Monte Carlo engine's lanes.
     pub fn surface_pressure(mut self, load: Option<SurfacePressureLoad>) -> Self {
-        self.scenario.surface_pressure = load;
+        self.scenario.wind.surface_pressure = load;
         self
     }
     /// Gust model (default [`NoGust`]).
@@ -211,41 +212,41 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     }
     /// RK4 step h, s (default 0.05).
     pub fn time_step(mut self, h: f64) -> Self {
-        self.scenario.time_step = h;
+        self.scenario.integration.time_step = h;
         self
     }
     /// Ground height y_g, m (default 0).
     pub fn ground_height(mut self, y_g: f64) -> Self {
-        self.scenario.ground_height = y_g;
+        self.scenario.targets.ground_height = y_g;
         self
     }
     /// Simulated-time limit t_max, s (default 60).
     pub fn time_limit(mut self, t_max: f64) -> Self {
-        self.scenario.time_limit = t_max;
+        self.scenario.integration.time_limit = t_max;
         self
     }
     /// Vertical recording planes x = X_k, m (default none; the paper uses 20 and 30).
     pub fn record_planes(mut self, planes: &[f64]) -> Self {
-        self.scenario.planes = planes.to_vec();
+        self.scenario.targets.planes = planes.to_vec();
         self
     }
     /// Solid building targets: the flight ends at the first contact of the centroid with any
     /// of them (a roof under [`roof_contact`](Self::roof_contact) excepted) or with the ground
     /// (default none). The start must be outside all of them.
     pub fn buildings(mut self, buildings: &[Building]) -> Self {
-        self.scenario.buildings = buildings.to_vec();
+        self.scenario.targets.buildings = buildings.to_vec();
         self
     }
     /// The buildings' roof contact model (default none: a roof contact ends the flight like
     /// any other): with one, a panel that comes down on a roof bounces or slides off it
     /// ([`RoofContact`](crate::targets::RoofContact)).
     pub fn roof_contact(mut self, contact: crate::targets::RoofContact) -> Self {
-        self.scenario.roof_contact = Some(contact);
+        self.scenario.targets.roof_contact = Some(contact);
         self
     }
     /// Facades that record every pass of the centroid without ending the flight (default none).
     pub fn facades(mut self, facades: &[Facade]) -> Self {
-        self.scenario.facades = facades.to_vec();
+        self.scenario.targets.facades = facades.to_vec();
         self
     }
     /// Adds a target of the caller's own ([`CustomTarget`]): a
@@ -254,7 +255,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     /// [`Recorder`](crate::targets::Recorder) records passes
     /// ([`Simulation::target_passes`]). Targets are numbered in the order added.
     pub fn custom_target(mut self, target: CustomTarget) -> Self {
-        self.scenario.custom_targets.push(target);
+        self.scenario.targets.custom.push(target);
         self
     }
     /// Seeds the flight's RNG with [`flight_rng`]`(seed, 0)` (default seed 0). Only gust
@@ -306,12 +307,12 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
         sc.validate_flight_parts()?;
         // the flight's V_H: a fixed value draws nothing (as in the Monte Carlo engine)
         let wind = MeanWind {
-            reference_speed: sc.wind_speed.sample_speed(&mut rng),
+            reference_speed: sc.wind.speed.sample_speed(&mut rng),
             flight_wind_ratio: sc.flight_wind_ratio()?,
         };
         let initial = sc.initial_state;
         let (mut terminals, mut recorders) = (Vec::new(), Vec::new());
-        for (k, t) in sc.custom_targets.into_iter().enumerate() {
+        for (k, t) in sc.targets.custom.into_iter().enumerate() {
             match t {
                 CustomTarget::Terminal(t) => terminals.push((k, t)),
                 CustomTarget::Recorder(r) => recorders.push((k, r)),
@@ -321,18 +322,18 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             model: FlightModel::new(sc.plate, sc.environment, sc.aero, coefficients),
             gust: sc.gust,
             wind,
-            field: sc.wind_field,
-            pressure: sc.surface_pressure.map(Arc::new),
+            field: sc.wind.field,
+            pressure: sc.wind.surface_pressure.map(Arc::new),
             rng,
-            h: sc.time_step,
+            h: sc.integration.time_step,
             ground: Ground {
-                height: sc.ground_height,
+                height: sc.targets.ground_height,
             },
-            t_max: sc.time_limit,
-            planes: Planes::new(sc.planes),
-            buildings: sc.buildings,
-            roof_contact: sc.roof_contact,
-            facades: FacadeLog::new(sc.facades),
+            t_max: sc.integration.time_limit,
+            planes: Planes::new(sc.targets.planes),
+            buildings: sc.targets.buildings,
+            roof_contact: sc.targets.roof_contact,
+            facades: FacadeLog::new(sc.targets.facades),
             terminals: CustomTerminals(terminals),
             recorders: CustomRecorders::new(recorders),
             state: initial,

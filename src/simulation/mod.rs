@@ -260,7 +260,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 return Err(Error::InvalidParameter {
                     name: "initial_state.position",
                     value: *index as f64,
-                    reason: "starts inside a custom terminal target (value: its index in custom_targets)",
+                    reason: "starts inside a custom terminal target (value: its index in targets.custom)",
                 });
             }
         }

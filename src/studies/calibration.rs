@@ -55,7 +55,7 @@ impl Parameter {
         match self {
             Parameter::VerticalGust => uniform(scenario, value)?.vertical_max = value,
             Parameter::LateralGust => uniform(scenario, value)?.lateral_max = value,
-            Parameter::FlightWindRatio => scenario.speed_definition = SpeedDefinition::Ratio(value),
+            Parameter::FlightWindRatio => scenario.wind.definition = SpeedDefinition::Ratio(value),
             Parameter::Custom(_, f) => f(scenario, value)?,
         }
         Ok(())

@@ -85,11 +85,9 @@ pub fn time_step_study<C: CoefficientModel, G: GustModel + Clone>(
 ) -> Result<Vec<TimeStepRow>> {
     let calm = scenario.clone().with_gust(NoGust);
     let fly = |h: f64| -> Result<Impact> {
-        let mut sim = Scenario {
-            time_step: h,
-            ..calm.clone()
-        }
-        .simulation(coefficients)?;
+        let mut sc = calm.clone();
+        sc.integration.time_step = h;
+        let mut sim = sc.simulation(coefficients)?;
         let wind = MeanWind {
             reference_speed: wind_speed,
             flight_wind_ratio: scenario.flight_wind_ratio()?,

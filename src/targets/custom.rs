@@ -105,7 +105,7 @@ impl Terminal for Building {
 }
 
 /// A target of the caller's own in a [`Scenario`](crate::scenario::Scenario)'s
-/// `custom_targets`, which numbers them: a contact with terminal `k` ends the flight on
+/// `targets.custom`, which numbers them: a contact with terminal `k` ends the flight on
 /// [`Surface::Target`](crate::impact::Surface::Target)`{ index: k }`, and the passes through
 /// recorder `k` are [`TargetPass`]es with `target: k`.
 ///
@@ -150,7 +150,7 @@ impl PartialEq for CustomTarget {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TargetPass {
-    /// Index of the target in the scenario's `custom_targets`.
+    /// Index of the target in the scenario's `targets.custom`.
     pub target: usize,
     /// Time, s.
     pub time: f64,
@@ -169,7 +169,7 @@ pub struct TargetPass {
     pub incidence_angle: f64,
 }
 
-/// The serde form of a scenario's `custom_targets`: none is written (a scenario holding one
+/// The serde form of a scenario's `targets.custom`: none is written (a scenario holding one
 /// refuses to be serialised) and none is read (a list in the data is refused).
 #[cfg(feature = "serde")]
 pub(crate) mod serde_form {
@@ -178,7 +178,7 @@ pub(crate) mod serde_form {
     pub(crate) fn serialize<S: serde::Serializer>(targets: &[CustomTarget], s: S) -> Result<S::Ok, S::Error> {
         if let Some(t) = targets.first() {
             return Err(serde::ser::Error::custom(format!(
-                "scenario.custom_targets: {t:?} is code, not data, and cannot be serialised (add it after reading the scenario)"
+                "scenario.targets.custom: {t:?} is code, not data, and cannot be serialised (add it after reading the scenario)"
             )));
         }
         s.serialize_unit()
@@ -190,7 +190,7 @@ pub(crate) mod serde_form {
             Ok(Vec::new())
         } else {
             Err(serde::de::Error::custom(
-                "scenario.custom_targets: custom targets are code, not data (add them after reading the scenario)",
+                "scenario.targets.custom: custom targets are code, not data (add them after reading the scenario)",
             ))
         }
     }

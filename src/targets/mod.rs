@@ -9,7 +9,7 @@
 //! roof bounce or slide off it; walls and the ground still end the flight.
 //!
 //! Targets of the caller's own implement [`Terminal`] (ends a flight on contact) or
-//! [`Recorder`] (records passes) and go into a scenario's `custom_targets` as
+//! [`Recorder`] (records passes) and go into a scenario's `targets.custom` as
 //! [`CustomTarget`]s: the simulation, the Monte Carlo engine and the risk outputs take them
 //! as they take the buildings and facades.
 

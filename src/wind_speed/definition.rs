@@ -224,6 +224,14 @@ pub(crate) fn speed_definition_or_ratio<'de, D: serde::Deserializer<'de>>(
     })
 }
 
+/// [`speed_definition_or_ratio`] for an optional field (the flat scenario form's).
+#[cfg(feature = "serde")]
+pub(crate) fn speed_definition_or_ratio_opt<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<Option<SpeedDefinition>, D::Error> {
+    speed_definition_or_ratio(d).map(Some)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

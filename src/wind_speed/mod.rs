@@ -4,7 +4,7 @@
 mod definition;
 
 #[cfg(feature = "serde")]
-pub(crate) use definition::speed_definition_or_ratio;
+pub(crate) use definition::speed_definition_or_ratio_opt;
 pub use definition::{
     GustFactorModel, GustSpeed, SpeedDefinition, COOK_COEFFICIENT, EXPOSURE_C_GUST_EXPONENT, EXPOSURE_C_MEAN_EXPONENT,
     EXPOSURE_C_ROUGHNESS,

@@ -161,7 +161,7 @@ def _coefficients(coefficients: Any) -> Optional[str]:
 
 class WindGrid:
     """A gridded mean wind field from numpy arrays, to fly in instead of the scenario's own
-    ``wind_field`` (``wind_grid=`` of :func:`fly`, :class:`Stepper`, the run functions and the
+    ``wind.field`` (``wind_grid=`` of :func:`fly`, :class:`Stepper`, the run functions and the
     Dask helpers). It is the crate's ``GriddedField``: C1 tricubic Hermite interpolation,
     uniform (1, 0, 0) or ``background`` outside the box.
 
@@ -303,7 +303,7 @@ def fly(scenario: Dict[str, Any], seed: int = 0, index: int = 0, coefficients: A
     """Flight ``index`` of the Monte Carlo run of ``scenario`` with master seed ``seed``,
     flown alone (it lands where that run's flight lands, bit for bit). ``coefficients``: a
     coefficient table (rows ε°, γ°, C_N, h; CSV text; or a CSV path), else the analytic plate.
-    ``wind_grid``: a :class:`WindGrid` flown instead of the scenario's ``wind_field``."""
+    ``wind_grid``: a :class:`WindGrid` flown instead of the scenario's ``wind.field``."""
     d = _native.fly(_js(scenario), seed, index, _coefficients(coefficients), _grid(wind_grid))
     vec = lambda k, n: np.asarray(d[k], dtype=float).reshape(-1, n)  # noqa: E731
     return Flight(

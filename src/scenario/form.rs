@@ -1,0 +1,139 @@
+//! The serde form a [`Scenario`] is read from: its typed parts, or the flat form of versions
+//! up to 0.2 (every setting at the top level), never a mix of the two.
+
+use super::{IntegrationParameters, Scenario, Targets, WindSetup};
+use crate::environment::{AeroOptions, Environment};
+use crate::error::Error;
+use crate::plate::Plate;
+use crate::state::RigidState;
+use crate::targets::{Building, Facade, RoofContact};
+use crate::wind::{SurfacePressureLoad, WindFieldSpec};
+use crate::wind_speed::{SpeedDefinition, WindSpeedSpec};
+
+/// Every field of both forms; [`Scenario`]'s `TryFrom` decides which form was given.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ScenarioForm<G> {
+    name: String,
+    plate: Plate,
+    initial_state: RigidState,
+    #[serde(default)]
+    wind: Option<WindSetup>,
+    gust: G,
+    environment: Environment,
+    aero: AeroOptions,
+    #[serde(default)]
+    integration: Option<IntegrationParameters>,
+    #[serde(default)]
+    targets: Option<Targets>,
+    flights: u64,
+    // the flat form of versions up to 0.2
+    #[serde(default)]
+    wind_speed: Option<WindSpeedSpec>,
+    #[serde(
+        default,
+        alias = "flight_wind_ratio",
+        deserialize_with = "crate::wind_speed::speed_definition_or_ratio_opt"
+    )]
+    speed_definition: Option<SpeedDefinition>,
+    #[serde(default)]
+    wind_field: Option<WindFieldSpec>,
+    #[serde(default)]
+    surface_pressure: Option<SurfacePressureLoad>,
+    #[serde(default)]
+    time_step: Option<f64>,
+    #[serde(default)]
+    time_limit: Option<f64>,
+    #[serde(default)]
+    ground_height: Option<f64>,
+    #[serde(default)]
+    planes: Option<Vec<f64>>,
+    #[serde(default)]
+    buildings: Option<Vec<Building>>,
+    #[serde(default)]
+    roof_contact: Option<RoofContact>,
+    #[serde(default)]
+    facades: Option<Vec<Facade>>,
+}
+
+/// A part given both nested and by its flat fields, or missing from both.
+fn mixed(part: &'static str) -> Error {
+    Error::InvalidParameter {
+        name: part,
+        value: f64::NAN,
+        reason: "given both as a part and by the flat fields of versions up to 0.2: use one form",
+    }
+}
+
+fn missing(field: &'static str) -> Error {
+    Error::InvalidParameter {
+        name: field,
+        value: f64::NAN,
+        reason: "missing: give the part (or, in the flat form of versions up to 0.2, this field)",
+    }
+}
+
+impl<'de, G: serde::Deserialize<'de>> serde::Deserialize<'de> for Scenario<G> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let form = ScenarioForm::<G>::deserialize(d)?;
+        Scenario::try_from(form).map_err(serde::de::Error::custom)
+    }
+}
+
+impl<G> TryFrom<ScenarioForm<G>> for Scenario<G> {
+    type Error = Error;
+    fn try_from(f: ScenarioForm<G>) -> Result<Self, Error> {
+        let flat_wind = f.wind_speed.is_some()
+            || f.speed_definition.is_some()
+            || f.wind_field.is_some()
+            || f.surface_pressure.is_some();
+        let wind = match f.wind {
+            Some(_) if flat_wind => return Err(mixed("scenario.wind")),
+            Some(w) => w,
+            None => WindSetup {
+                speed: f.wind_speed.ok_or_else(|| missing("scenario.wind"))?,
+                definition: f.speed_definition.unwrap_or_default(),
+                field: f.wind_field.unwrap_or_default(),
+                surface_pressure: f.surface_pressure,
+            },
+        };
+        let integration = match f.integration {
+            Some(_) if f.time_step.is_some() || f.time_limit.is_some() => return Err(mixed("scenario.integration")),
+            Some(i) => i,
+            None => IntegrationParameters {
+                time_step: f.time_step.ok_or_else(|| missing("scenario.integration"))?,
+                time_limit: f.time_limit.ok_or_else(|| missing("scenario.integration"))?,
+            },
+        };
+        let flat_targets = f.ground_height.is_some()
+            || f.planes.is_some()
+            || f.buildings.is_some()
+            || f.roof_contact.is_some()
+            || f.facades.is_some();
+        let targets = match f.targets {
+            Some(_) if flat_targets => return Err(mixed("scenario.targets")),
+            Some(t) => t,
+            // the flat form required the ground and the planes
+            None => Targets {
+                ground_height: f.ground_height.ok_or_else(|| missing("scenario.targets"))?,
+                planes: f.planes.ok_or_else(|| missing("scenario.targets"))?,
+                buildings: f.buildings.unwrap_or_default(),
+                roof_contact: f.roof_contact,
+                facades: f.facades.unwrap_or_default(),
+                custom: Vec::new(),
+            },
+        };
+        Ok(Scenario {
+            name: f.name,
+            plate: f.plate,
+            initial_state: f.initial_state,
+            wind,
+            gust: f.gust,
+            environment: f.environment,
+            aero: f.aero,
+            integration,
+            targets,
+            flights: f.flights,
+        })
+    }
+}
