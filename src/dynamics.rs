@@ -1,6 +1,6 @@
 //! The state derivative of docs/MODEL.md §2: Newton–Euler with quaternion kinematics.
 
-use crate::aero::loads::{body_loads_scaled, LaneLoads};
+use crate::aero::{body_loads_scaled, LaneLoads};
 use crate::aero::{BodyLoads, CoefficientModel, FlightLane};
 use crate::environment::{AeroOptions, Environment};
 use crate::lanes::{Lane, LaneState, Q4, V3};

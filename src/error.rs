@@ -21,6 +21,18 @@ pub enum Error {
         /// What the parameter must satisfy.
         reason: &'static str,
     },
+    /// A setting that is not a number is wrong: a run key, a form, a choice of model. The
+    /// value is its text (numbers too large for an `f64`, such as 64-bit seeds, are reported
+    /// here exactly).
+    #[error("invalid setting `{name}` = {value}: {reason}")]
+    InvalidSetting {
+        /// Name of the setting, as spelled in the API or the serde form.
+        name: &'static str,
+        /// The rejected value, as text.
+        value: String,
+        /// What the setting must be.
+        reason: &'static str,
+    },
     /// The time step is too large for the plate in this wind: RK4 goes unstable (see
     /// [`crate::simulation::max_time_step`]).
     #[error("time step h = {time_step} s exceeds the stable limit {limit} s for this plate at {speed} m/s (the aerodynamic time scale m/(ρ_a A U); see docs/MODEL.md §2)")]

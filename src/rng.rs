@@ -15,8 +15,8 @@
 //! depends on (S, i) alone, never on thread scheduling, and neighbouring flights get
 //! unrelated 128-bit states (rather than correlated PCG streams under one key).
 //!
-//! Uniform variates use the top 53 bits of one `next_u64`: [`unit_f64`] gives [0, 1),
-//! [`open_unit_f64`] gives the open interval (0, 1). Standard normals come from
+//! Uniform variates use the top 53 bits of one `next_u64`: `unit_f64` gives [0, 1),
+//! `open_unit_f64` gives the open interval (0, 1). Standard normals come from
 //! `rand_distr::StandardNormal`. Changing any of this changes results for a seed and is a
 //! breaking change, recorded in CHANGELOG.md.
 
@@ -45,13 +45,13 @@ pub fn flight_rng(master_seed: u64, index: u64) -> FlightRng {
 
 /// Uniform variate in [0, 1) from the top 53 bits of one `next_u64`.
 #[inline]
-pub fn unit_f64<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+pub(crate) fn unit_f64<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 /// Uniform variate in the open interval (0, 1): (k + ½)/2⁵³ for the top 53 bits k.
 #[inline]
-pub fn open_unit_f64<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+pub(crate) fn open_unit_f64<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     ((rng.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64)
 }
 

@@ -250,7 +250,13 @@ fn a_run_with_a_custom_target_does_not_merge_with_one_without() {
         .unwrap();
     let a = plain.run_range(0..10).unwrap();
     let b = gated.run_range(10..20).unwrap();
-    assert!(matches!(a.merge(b), Err(Error::InvalidParameter { .. })));
+    assert!(matches!(
+        a.merge(b),
+        Err(Error::InvalidSetting {
+            name: "summary.key.configuration",
+            ..
+        })
+    ));
     // another gate position is another configuration too
     let moved = MonteCarlo::builder(with_targets(vec![CustomTarget::recorder(Gate { x: X + 1.0 })]))
         .flights(20)

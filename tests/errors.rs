@@ -36,11 +36,11 @@ fn builder_rejects_bad_numbers() {
                 .wind_speed(f64::NAN)
                 .build()
         ),
-        "wind.reference_speed"
+        "mean_wind.wind_speed"
     );
     assert_eq!(
         param_name(Simulation::builder().initial_state(start()).wind_speed(-3.0).build()),
-        "wind.reference_speed"
+        "mean_wind.wind_speed"
     );
     // 360 meant as degrees per second: 18 rad per 0.05 s step is refused, 10 rad/s is taken
     let spinning = |w: f64| RigidState {

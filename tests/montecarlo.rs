@@ -476,7 +476,7 @@ fn a_scenario_flight_alone_lands_where_its_monte_carlo_flight_lands() {
     assert!(run.outcomes.len() > 30);
     for o in run.outcomes.iter().step_by(7) {
         let mut sim = sc.flight(AnalyticPlate::default(), 9, o.index).unwrap();
-        assert_eq!(sim.mean_wind().reference_speed.to_bits(), o.wind_speed.to_bits());
+        assert_eq!(sim.mean_wind().wind_speed.to_bits(), o.wind_speed.to_bits());
         let c = sim.run_to_contact().unwrap();
         assert_eq!(
             c.position.to_array().map(f64::to_bits),
@@ -494,12 +494,12 @@ fn a_scenario_flight_alone_lands_where_its_monte_carlo_flight_lands() {
         .flight(AnalyticPlate::default(), 9, 1)
         .unwrap()
         .mean_wind()
-        .reference_speed;
+        .wind_speed;
     assert_ne!(
         other,
         sc.flight(AnalyticPlate::default(), 9, 0)
             .unwrap()
             .mean_wind()
-            .reference_speed
+            .wind_speed
     );
 }

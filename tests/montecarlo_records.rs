@@ -116,7 +116,7 @@ fn merges_refuse_shards_of_other_runs() {
             .unwrap()
     };
     let name = |r: windborne::Result<windborne::montecarlo::Summary>| match r {
-        Err(Error::InvalidParameter { name, .. }) => name,
+        Err(Error::InvalidSetting { name, .. }) => name,
         other => panic!("{other:?}"),
     };
     let a = mc(&sc, 1).run_range(0..1024).unwrap();
@@ -127,6 +127,18 @@ fn merges_refuse_shards_of_other_runs() {
     assert_eq!(
         name(a.clone().merge(mc(&sc, 2).run_range(1024..2048).unwrap())),
         "summary.key.seed"
+    );
+    // 64-bit seeds are reported exactly (as text: an f64 would round 2^60 + 1 to 2^60)
+    let big = 1u64 << 60;
+    let e = mc(&sc, big)
+        .run_range(0..1024)
+        .unwrap()
+        .merge(mc(&sc, big + 1).run_range(1024..2048).unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("1152921504606846977") && e.contains("1152921504606846976"),
+        "{e}"
     );
     // another gust factor
     let mut other = sc.clone();

@@ -21,7 +21,7 @@ fn alone<C: CoefficientModel>(sc: &Scenario, coefficients: C, seed: u64, index: 
     let v_h = sc.wind.speed.sample_speed(&mut rng);
     let mut sim = sc.simulation(coefficients).unwrap();
     let wind = MeanWind {
-        reference_speed: v_h,
+        wind_speed: v_h,
         flight_wind_ratio: sc.flight_wind_ratio().unwrap(),
     };
     sim.restart(sc.initial_state, wind, rng).unwrap();

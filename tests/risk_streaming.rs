@@ -126,7 +126,7 @@ fn bad_levels_and_mismatched_shards_are_typed_errors() {
     let (_, b) = mc.run_risk(50..100, &RiskLevels::default()).unwrap();
     assert!(matches!(
         a.clone().merge(&b),
-        Err(Error::InvalidParameter {
+        Err(Error::InvalidSetting {
             name: "risk.levels",
             ..
         })

@@ -153,7 +153,7 @@ fn local_turbulence_gusts_have_sigma_from_k_and_t_l_from_k_over_epsilon() {
     let at = FlowPoint {
         position: DVec3::new(1.0, 5.0, 2.0),
         field: &field,
-        reference_speed: u,
+        mean_speed: u,
     };
     let n = 20_000;
     let (mut start, mut later) = (Vec::new(), Vec::new());

@@ -1,10 +1,11 @@
 //! Buildings and facades: analytic contacts, misses, corner clips, probabilities.
 
 use glam::{DQuat, DVec3};
+use rand::RngExt;
 use windborne::montecarlo::MonteCarlo;
 use windborne::prelude::*;
 use windborne::risk::{wilson_interval, TargetHits, Z95};
-use windborne::rng::{flight_rng, unit_f64};
+use windborne::rng::flight_rng;
 use windborne::scenario::kordi_paper_scenario_deg;
 use windborne::targets::{Building, BuildingSpec, Facade, FacadeSpec, Face};
 
@@ -287,7 +288,7 @@ fn wilson_interval_covers_at_the_stated_rate() {
         let covered = (0..reps)
             .filter(|&r| {
                 let mut rng = flight_rng(77, r);
-                let k = (0..n).filter(|_| unit_f64(&mut rng) < p).count() as u64;
+                let k = (0..n).filter(|_| rng.random::<f64>() < p).count() as u64;
                 let (lo, hi) = wilson_interval(k, n, Z95);
                 lo <= p && p <= hi
             })

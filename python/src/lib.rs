@@ -152,7 +152,7 @@ fn fly(
 ) -> PyResult<PyObject> {
     let sc = scenario_on(scenario_json, wind_grid.as_deref())?;
     let mut sim = sc.flight(coefficients(coefficients_csv)?, seed, index).map_err(err)?;
-    let wind_speed = sim.mean_wind().reference_speed;
+    let wind_speed = sim.mean_wind().wind_speed;
     let (mut t, mut p, mut v, mut q, mut w) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let impact = py
         .allow_threads(|| {

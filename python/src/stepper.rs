@@ -61,7 +61,7 @@ impl Stepper {
     /// The flight's V_H, m/s.
     #[getter]
     fn wind_speed(&self) -> f64 {
-        self.sim.mean_wind().reference_speed
+        self.sim.mean_wind().wind_speed
     }
 
     /// True once the flight has hit a surface.

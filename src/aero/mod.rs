@@ -1,26 +1,30 @@
 //! Aerodynamics of a flat plate: flow angles, coefficient models, and loads
 //! (docs/MODEL.md §3–4).
 //!
-//! * [`flow`]: relative velocity in body axes → ε, γ, span, AR, chord.
-//! * [`coefficients`]: the [`CoefficientModel`] trait and the default [`AnalyticPlate`].
-//! * [`table`]: a gridded [`CoefficientTable`] with bilinear interpolation and CSV I/O.
-//! * [`loads`]: normal force with ΔC_N, centre-of-pressure and damping moments.
+//! * [`FlowAngles`]: relative velocity in body axes → ε, γ, span, AR, chord.
+//! * [`CoefficientModel`], the trait of a coefficient model, and the default [`AnalyticPlate`].
+//! * [`CoefficientTable`]: a gridded model with bilinear interpolation and CSV I/O.
+//! * [`body_loads`]: normal force with ΔC_N, centre-of-pressure and damping moments (the
+//!   flight model's own; public for tests of the loads against hand-worked numbers).
+//!
+//! Each item has one path, here; the files behind them are private.
 
-pub mod coefficients;
-pub mod flow;
+mod coefficients;
+mod flow;
 mod lane;
-pub mod loads;
-pub mod table;
+mod loads;
+mod table;
 
-pub use coefficients::{AeroCoefficients, AnalyticPlate, CoefficientModel};
+pub use coefficients::{lift_slope, AeroCoefficients, AnalyticPlate, CoefficientModel};
 pub use flow::FlowAngles;
 pub(crate) use lane::FlightLane;
 pub use loads::{body_loads, BodyLoads};
-pub use table::CoefficientTable;
+pub(crate) use loads::{body_loads_scaled, LaneLoads};
+pub use table::{CoefficientTable, CSV_HEADER, MAX_C_N};
 
 /// Sign function with sgn(0) = 0 (docs/MODEL.md §4), unlike `f64::signum`.
 #[inline]
-pub fn sgn(x: f64) -> f64 {
+pub(crate) fn sgn(x: f64) -> f64 {
     if x > 0.0 {
         1.0
     } else if x < 0.0 {

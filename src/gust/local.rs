@@ -122,9 +122,7 @@ impl LocalTurbulenceGust {
         let k = t.k.max(0.0);
         let sigma = self.ratios * (2.0 * k / 3.0).sqrt();
         let tl = match t.epsilon {
-            Some(e) if e > 0.0 && at.reference_speed > 0.0 => {
-                4.0 * k / (3.0 * self.kolmogorov_c0 * e * at.reference_speed)
-            }
+            Some(e) if e > 0.0 && at.mean_speed > 0.0 => 4.0 * k / (3.0 * self.kolmogorov_c0 * e * at.mean_speed),
             _ => self.time_scale,
         };
         Some((sigma, tl.max(self.min_time_scale)))

@@ -46,8 +46,8 @@ pub struct FlowPoint<'a> {
     pub position: DVec3,
     /// The flight's mean wind field.
     pub field: &'a WindFieldSpec,
-    /// U_ref = r V_H of the flight, m/s.
-    pub reference_speed: f64,
+    /// U_ref = r V_H, the mean wind speed the flight flies in, m/s.
+    pub mean_speed: f64,
 }
 
 /// A source of gust factors for one flight at a time.

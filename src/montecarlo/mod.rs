@@ -31,7 +31,7 @@ pub use key::RunKey;
 
 pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
 pub(crate) use summary::check_keys;
-use summary::Landing;
+use summary::SummaryRecord;
 pub use summary::{ChunkSummary, QuantityMoments, QuantityStats, Summary, SummaryStats, Tally};
 
 use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
@@ -178,11 +178,11 @@ trait Summarised {
     fn push_to(&self, c: &mut ChunkSummary);
 }
 
-/// The record of one flight: its [`Landing`] (computed once) or its failure, with what else
+/// The record of one flight: its [`SummaryRecord`] (computed once) or its failure, with what else
 /// the caller keeps of it (`()` for summaries, the [`FlightOutcome`] for full runs).
 #[derive(Debug, Clone)]
 pub(crate) struct Record<X> {
-    pub(crate) result: std::result::Result<Landing, FailureKind>,
+    pub(crate) result: std::result::Result<SummaryRecord, FailureKind>,
     pub(crate) extra: X,
 }
 
@@ -242,7 +242,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             return Err(Ok((FailureKind::InvalidWindSpeed, v_h)));
         }
         let wind = MeanWind {
-            reference_speed: v_h,
+            wind_speed: v_h,
             flight_wind_ratio: self.flight_wind_ratio,
         };
         match sim.restart(self.scenario.initial_state, wind, rng) {
@@ -313,8 +313,8 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
         Ok(())
     }
 
-    /// The full outcome of a flight that ended at `c`, with its [`Landing`] record.
-    fn outcome(&self, sim: &Simulation<G, &C>, index: u64, landing: &Landing, c: Contact) -> FlightOutcome {
+    /// The full outcome of a flight that ended at `c`, with its [`SummaryRecord`] record.
+    fn outcome(&self, sim: &Simulation<G, &C>, index: u64, landing: &SummaryRecord, c: Contact) -> FlightOutcome {
         let (_, momentum, kinetic_energy) = c.severity(sim.model().plate());
         FlightOutcome {
             index,
@@ -463,7 +463,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             range,
             &mut summary,
             |_, _, flown| Record {
-                result: flown.map(|(v_h, c)| Landing::new(v_h, &c)).map_err(|(kind, _)| kind),
+                result: flown
+                    .map(|(v_h, c)| SummaryRecord::new(v_h, &c))
+                    .map_err(|(kind, _)| kind),
                 extra: (),
             },
             |_| {},
@@ -487,7 +489,9 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             &mut summary,
             |sim, i, flown| Record {
                 extra: extra(sim, i, &flown),
-                result: flown.map(|(v_h, c)| Landing::new(v_h, &c)).map_err(|(kind, _)| kind),
+                result: flown
+                    .map(|(v_h, c)| SummaryRecord::new(v_h, &c))
+                    .map_err(|(kind, _)| kind),
             },
             |buf| buf.drain(..).for_each(|r| consume(r.extra)),
         )?;
@@ -514,7 +518,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             &mut summary,
             |sim, i, flown| match flown {
                 Ok((v_h, c)) => {
-                    let landing = Landing::new(v_h, &c);
+                    let landing = SummaryRecord::new(v_h, &c);
                     Record {
                         result: Ok(landing),
                         extra: Ok(self.outcome(sim, i, &landing, c)),

@@ -13,9 +13,10 @@ use std::ops::Range;
 pub struct Tally {
     /// Flights attempted.
     pub flights: u64,
-    /// Flights that ended on a surface (ground or building).
+    /// Flights that ended on a surface (the ground, a building or a custom terminal target).
     pub landed: u64,
-    /// Of those, flights that ended on a building target.
+    /// Of those, flights that ended off the ground: on a building or on a custom
+    /// [`Terminal`](crate::targets::Terminal) target (the name is kept for the serde form).
     #[cfg_attr(feature = "serde", serde(default))]
     pub building_contacts: u64,
     /// Failures: no impact before the time limit.
@@ -54,12 +55,12 @@ impl Tally {
 }
 
 /// What the summaries take from one flight that ended on a surface, computed once per flight
-/// ([`Landing::new`]) and fed to both the chunk summary and the flight's
+/// ([`SummaryRecord::new`]) and fed to both the chunk summary and the flight's
 /// [`FlightOutcome`](super::FlightOutcome): V̄ is normalised here and nowhere else.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Landing {
-    /// Whether the flight ended on a building target (else on the ground).
-    pub(crate) on_building: bool,
+pub(crate) struct SummaryRecord {
+    /// Whether the flight ended off the ground (on a building or a custom terminal target).
+    pub(crate) off_ground: bool,
     /// Sampled V_H, m/s.
     pub(crate) wind_speed: f64,
     /// Flight time, s.
@@ -72,13 +73,13 @@ pub(crate) struct Landing {
     pub(crate) v_x: f64,
 }
 
-impl Landing {
+impl SummaryRecord {
     /// The record of a flight of V_H `wind_speed` that ended at `contact`.
     #[inline]
     pub(crate) fn new(wind_speed: f64, contact: &crate::impact::Contact) -> Self {
         let (p, v) = (contact.position, contact.velocity);
         Self {
-            on_building: contact.surface != crate::impact::Surface::Ground,
+            off_ground: contact.surface != crate::impact::Surface::Ground,
             wind_speed,
             flight_time: contact.time,
             x: p.x,
@@ -90,12 +91,12 @@ impl Landing {
 }
 
 /// The summarised quantities, one line each after the record's name: `field: "doc" = value;`
-/// (`value` an expression of the [`Landing`] record `r`). Generates
+/// (`value` an expression of the [`SummaryRecord`] record `r`). Generates
 /// [`QuantityMoments`] (with its push and merge), [`QuantityStats`] and the per-quantity
 /// fields of [`SummaryStats`], so a new statistic is one line here.
 macro_rules! quantities {
     (|$r:ident| $($field:ident: $doc:literal = $value:expr;)*) => {
-        /// Streaming moments of the summarised quantities over a set of flights. "Landing" is
+        /// Streaming moments of the summarised quantities over a set of flights. "SummaryRecord" is
         /// the contact point: on the ground in [`ChunkSummary::moments`], on a building in
         /// [`ChunkSummary::contact_moments`].
         #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -139,7 +140,7 @@ macro_rules! quantities {
             }
 
             #[inline]
-            fn push(&mut self, $r: &Landing) {
+            fn push(&mut self, $r: &SummaryRecord) {
                 $(self.$field.push($value);)*
             }
         }
@@ -193,12 +194,12 @@ impl ChunkSummary {
 
     /// Adds the next flight (index `end`), which ended on a surface.
     #[inline]
-    pub(crate) fn push_landed(&mut self, landing: &Landing) {
+    pub(crate) fn push_landed(&mut self, landing: &SummaryRecord) {
         self.end += 1;
         self.tally.flights += 1;
         self.tally.landed += 1;
-        self.tally.building_contacts += u64::from(landing.on_building);
-        let m = if landing.on_building {
+        self.tally.building_contacts += u64::from(landing.off_ground);
+        let m = if landing.off_ground {
             &mut self.contact_moments
         } else {
             &mut self.moments
@@ -244,19 +245,19 @@ pub struct Summary {
 /// seed, the configuration and the key (`summary.key.*` or `risk.key.*`).
 pub(crate) fn check_keys(a: Option<RunKey>, b: Option<RunKey>, names: [&'static str; 3]) -> Result<()> {
     match (a, b) {
-        (Some(a), Some(b)) if a.seed != b.seed => Err(Error::InvalidParameter {
+        (Some(a), Some(b)) if a.seed != b.seed => Err(Error::InvalidSetting {
             name: names[0],
-            value: b.seed as f64,
+            value: format!("{} (this shard: {})", b.seed, a.seed),
             reason: "shards of runs with different seeds do not merge",
         }),
-        (Some(a), Some(b)) if a.configuration != b.configuration => Err(Error::InvalidParameter {
+        (Some(a), Some(b)) if a.configuration != b.configuration => Err(Error::InvalidSetting {
             name: names[1],
-            value: f64::NAN,
+            value: format!("{:#018x} (this shard: {:#018x})", b.configuration, a.configuration),
             reason: "shards of runs with different scenarios, coefficient models or V_H samplers do not merge",
         }),
-        (Some(_), None) | (None, Some(_)) => Err(Error::InvalidParameter {
+        (Some(_), None) | (None, Some(_)) => Err(Error::InvalidSetting {
             name: names[2],
-            value: f64::NAN,
+            value: "absent on one side".into(),
             reason: "a shard without a run key (written by an older version) merges only with another without one",
         }),
         _ => Ok(()),

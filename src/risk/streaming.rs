@@ -136,9 +136,9 @@ impl RiskCounts {
     /// counted at different levels or for different targets.
     pub fn merge(mut self, other: &RiskCounts) -> Result<RiskCounts> {
         if self.levels != other.levels {
-            return Err(Error::InvalidParameter {
+            return Err(Error::InvalidSetting {
                 name: "risk.levels",
-                value: f64::NAN,
+                value: format!("{:?} (this shard: {:?})", other.levels, self.levels),
                 reason: "shards must be counted at the same levels",
             });
         }

@@ -58,17 +58,17 @@ pub(crate) struct ScenarioForm<G> {
 
 /// A part given both nested and by its flat fields, or missing from both.
 fn mixed(part: &'static str) -> Error {
-    Error::InvalidParameter {
+    Error::InvalidSetting {
         name: part,
-        value: f64::NAN,
+        value: "both forms".into(),
         reason: "given both as a part and by the flat fields of versions up to 0.2: use one form",
     }
 }
 
 fn missing(field: &'static str) -> Error {
-    Error::InvalidParameter {
+    Error::InvalidSetting {
         name: field,
-        value: f64::NAN,
+        value: "absent".into(),
         reason: "missing: give the part (or, in the flat form of versions up to 0.2, this field)",
     }
 }

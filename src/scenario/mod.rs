@@ -28,9 +28,6 @@ pub use kordi::{
     PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
 
-/// Re-exported from [`crate::geometry`], its home (kept here for existing callers).
-pub use crate::geometry::rotate_y;
-
 use crate::environment::{AeroOptions, Environment};
 use crate::error::{Error, Result};
 use crate::gust::{GustModel, GustSpec};

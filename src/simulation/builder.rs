@@ -157,7 +157,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     }
     /// Mean wind (V_H and a stated r together).
     pub fn mean_wind(mut self, wind: MeanWind) -> Self {
-        self.scenario.wind.speed = WindSpeedSpec::Fixed(wind.reference_speed);
+        self.scenario.wind.speed = WindSpeedSpec::Fixed(wind.wind_speed);
         self.scenario.wind.definition = SpeedDefinition::Ratio(wind.flight_wind_ratio);
         self
     }
@@ -277,7 +277,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
     /// * [`Error::InvalidParameter`] naming the input that is out of its domain (environment,
     ///   model switches, wind, field, gust model, time step and limit, ground, planes,
     ///   targets, the step count `time_limit / time_step` above
-    ///   [`MAX_STEPS`](super::MAX_STEPS));
+    ///   [`MAX_STEPS`](crate::scenario::MAX_STEPS));
     /// * [`Error::StartBelowGround`] or a start inside a building;
     /// * [`Error::TimeStepTooLarge`] when h exceeds [`max_time_step`](super::max_time_step)
     ///   for the builder's wind.
@@ -307,7 +307,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
         sc.validate_flight_parts()?;
         // the flight's V_H: a fixed value draws nothing (as in the Monte Carlo engine)
         let wind = MeanWind {
-            reference_speed: sc.wind.speed.sample_speed(&mut rng),
+            wind_speed: sc.wind.speed.sample_speed(&mut rng),
             flight_wind_ratio: sc.flight_wind_ratio()?,
         };
         let initial = sc.initial_state;
@@ -325,11 +325,10 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             field: sc.wind.field,
             pressure: sc.wind.surface_pressure.map(Arc::new),
             rng,
-            h: sc.integration.time_step,
+            integration: sc.integration,
             ground: Ground {
                 height: sc.targets.ground_height,
             },
-            t_max: sc.integration.time_limit,
             planes: Planes::new(sc.targets.planes),
             buildings: sc.targets.buildings,
             roof_contact: sc.targets.roof_contact,

@@ -245,7 +245,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             return None;
         }
         let (normal, plane) = building.face_plane(face);
-        let resting = self.model.environment().gravity * self.h;
+        let resting = self.model.environment().gravity * self.integration.time_step;
         match model.resolve(
             normal,
             plane,
@@ -269,7 +269,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         if !next.is_finite() {
             return Err(Error::NonFinite { time: t });
         }
-        let seg = HermiteSegment::between(&self.state, &next, self.h);
+        let seg = HermiteSegment::between(&self.state, &next, self.integration.time_step);
         // the terminal events: the earliest contact ends the flight (ground first, so that a
         // building contact at the same τ does not replace it; then the buildings, then the
         // custom targets)
@@ -311,7 +311,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             };
             self.contact = Some(Contact {
                 surface,
-                time: t + tau * self.h,
+                time: t + tau * self.integration.time_step,
                 position,
                 velocity,
                 orientation: Contact::lerp_orientation(self.state.orientation, next.orientation, tau),

@@ -9,6 +9,7 @@ use crate::impact::{Contact, Impact, PlaneCrossing};
 use crate::lanes::Pack;
 use crate::plate::Plate;
 use crate::rng::FlightRng;
+use crate::scenario::IntegrationParameters;
 use crate::state::RigidState;
 use crate::stepper::{rk4_step, rk4_step_lanes, rk4_step_loaded};
 use crate::targets::{check_outside, Building, Facade, FacadePass, RoofContact, TargetPass};
@@ -16,7 +17,6 @@ use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
 use std::sync::Arc;
 
-pub use crate::scenario::{DEFAULT_TIME_LIMIT, DEFAULT_TIME_STEP, MAX_STEPS};
 /// The largest time step the crate accepts, as a multiple of the plate's aerodynamic time
 /// scale τ_a = m/(ρ_a A U) (see [`max_time_step`]).
 pub const MAX_STEP_OVER_TAU: f64 = 1.0;
@@ -25,11 +25,14 @@ pub const MAX_STEP_OVER_TAU: f64 = 1.0;
 /// quaternion equation loses its accuracy (and, near 2.8 rad, its stability) beyond it.
 pub const MAX_TURN_PER_STEP: f64 = 1.0;
 
-/// Face-on normal-force coefficient used for the still-air speed scale of [`max_time_step`].
+/// Face-on normal-force coefficient used for the still-air speed scale of [`max_time_step`]:
+/// the analytic plate's, whatever the flight's coefficient model, because the limit is a speed
+/// scale with a margin (1.0 τ_a against the 1.39 τ_a of the instability), not a load; a table
+/// whose face-on C_N differs by ±20 % moves the terminal speed by −9 % / +12 % (∝ C_N^−½).
 const C_N90: f64 = 1.17;
 
-/// The largest time step (s) for `plate` in air of density ρ_a (`environment`) with the
-/// reference wind speed `wind_speed` = r V_H (m/s), and the speed U it was computed for:
+/// The largest time step (s) for `plate` in air of density ρ_a (`environment`) in the mean
+/// wind of speed `mean_speed` = U_ref = r V_H (m/s), and the speed U it was computed for:
 /// ([`MAX_STEP_OVER_TAU`] · τ_a, U), with
 /// τ_a = m/(ρ_a A U) the time in which quadratic drag at speed U changes the plate's
 /// velocity by U, and U the larger of the wind speed and the face-on terminal speed
@@ -42,13 +45,13 @@ const C_N90: f64 = 1.17;
 /// 30°/80 m/s): |error| ≤ 0.4 % for h ≤ 0.5 τ_a, 1–6 % between 0.6 and 1.35 τ_a, and
 /// +67 % to +76 %, NaN or a landing upwind from 1.6 τ_a on. The paper's h = 0.05 s is 0.45 τ_a
 /// at 56 m/s; the limit (1.0 τ_a) leaves a margin below the instability.
-pub fn max_time_step(plate: &Plate, environment: &Environment, wind_speed: f64) -> (f64, f64) {
+pub fn max_time_step(plate: &Plate, environment: &Environment, mean_speed: f64) -> (f64, f64) {
     let (rho, area, m) = (environment.air_density, plate.area(), plate.mass());
     if rho <= 0.0 {
-        return (f64::INFINITY, wind_speed.abs());
+        return (f64::INFINITY, mean_speed.abs());
     }
     let terminal = (2.0 * m * environment.gravity / (rho * area * C_N90)).sqrt();
-    let speed = wind_speed.abs().max(terminal);
+    let speed = mean_speed.abs().max(terminal);
     (MAX_STEP_OVER_TAU * m / (rho * area * speed), speed)
 }
 
@@ -114,9 +117,8 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     field: WindFieldSpec,
     pressure: Option<Arc<SurfacePressureLoad>>,
     rng: FlightRng,
-    h: f64,
+    integration: IntegrationParameters,
     ground: Ground,
-    t_max: f64,
     planes: Planes,
     buildings: Vec<Building>,
     roof_contact: Option<RoofContact>,
@@ -141,7 +143,7 @@ impl Simulation {
 impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// Current time t = n h, s.
     pub fn time(&self) -> f64 {
-        self.step_index as f64 * self.h
+        self.step_index as f64 * self.integration.time_step
     }
     /// Number of completed steps.
     pub fn steps(&self) -> u64 {
@@ -152,9 +154,13 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     pub fn state(&self) -> &RigidState {
         &self.state
     }
+    /// The integration parameters (h and t_max).
+    pub fn integration(&self) -> &IntegrationParameters {
+        &self.integration
+    }
     /// The time step h, s.
     pub fn time_step(&self) -> f64 {
-        self.h
+        self.integration.time_step
     }
     /// The flight model (plate, environment, switches, coefficients).
     pub fn model(&self) -> &FlightModel<C> {
@@ -265,17 +271,17 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             }
         }
         let spin = initial.angular_velocity.length();
-        if spin * self.h > MAX_TURN_PER_STEP {
+        if spin * self.integration.time_step > MAX_TURN_PER_STEP {
             return Err(Error::InvalidParameter {
                 name: "initial_state.angular_velocity",
                 value: spin,
                 reason: "|omega| h must be <= 1 rad (a start turning more than a radian per RK4 step; degrees per second passed as radians? else a smaller time step)",
             });
         }
-        let (limit, speed) = max_time_step(self.model.plate(), self.model.environment(), wind.u_x());
-        if self.h > limit {
+        let (limit, speed) = max_time_step(self.model.plate(), self.model.environment(), wind.mean_speed());
+        if self.integration.time_step > limit {
             return Err(Error::TimeStepTooLarge {
-                time_step: self.h,
+                time_step: self.integration.time_step,
                 limit,
                 speed,
             });
@@ -401,15 +407,21 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let t = self.step_start()?;
         let n = self.step_index;
         let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
-        let next = rk4_step(&self.model, &self.state, t, self.h, |stage, time, elapsed, position| {
-            let clock = StageClock {
-                step: n,
-                stage,
-                time,
-                elapsed,
-            };
-            stage_wind::<M, G>(gust, rng, wind, field, clock, position)
-        });
+        let next = rk4_step(
+            &self.model,
+            &self.state,
+            t,
+            self.integration.time_step,
+            |stage, time, elapsed, position| {
+                let clock = StageClock {
+                    step: n,
+                    stage,
+                    time,
+                    elapsed,
+                };
+                stage_wind::<M, G>(gust, rng, wind, field, clock, position)
+            },
+        );
         self.step_end(t, next)
     }
 
@@ -420,20 +432,26 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let n = self.step_index;
         let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
         let (pressure, plate) = (self.pressure.as_deref(), self.model.plate());
-        let q = 0.5 * self.model.environment().air_density * wind.u_x() * wind.u_x();
-        let next = rk4_step_loaded(&self.model, &self.state, t, self.h, |stage, time, elapsed, s| {
-            let clock = StageClock {
-                step: n,
-                stage,
-                time,
-                elapsed,
-            };
-            let w = stage_wind::<M, G>(gust, rng, wind, field, clock, s.position);
-            let load = pressure.map_or(ExternalLoad::default(), |p| {
-                p.load(plate, s.position, s.orientation.normalize(), q)
-            });
-            (w, load)
-        });
+        let q = 0.5 * self.model.environment().air_density * wind.mean_speed() * wind.mean_speed();
+        let next = rk4_step_loaded(
+            &self.model,
+            &self.state,
+            t,
+            self.integration.time_step,
+            |stage, time, elapsed, s| {
+                let clock = StageClock {
+                    step: n,
+                    stage,
+                    time,
+                    elapsed,
+                };
+                let w = stage_wind::<M, G>(gust, rng, wind, field, clock, s.position);
+                let load = pressure.map_or(ExternalLoad::default(), |p| {
+                    p.load(plate, s.position, s.orientation.normalize(), q)
+                });
+                (w, load)
+            },
+        );
         self.step_end(t, next)
     }
 
@@ -462,7 +480,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 Err(_) => return std::array::from_fn(|k| sims[k].advance_in::<M>()),
             }
         }
-        let h = sims[0].h;
+        let h = sims[0].integration.time_step;
         let clocks: [(u64, MeanWind); N] = std::array::from_fn(|j| (sims[j].step_index, sims[j].wind));
         let next = {
             // disjoint borrows of each simulation: model and state (shared), gust and RNG
@@ -500,9 +518,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         if let Some(c) = &self.contact {
             return Err(Error::FlightOver { time: c.time });
         }
-        let t = self.step_index as f64 * self.h;
-        if t >= self.t_max {
-            return Err(Error::TimeLimit { t_max: self.t_max });
+        let t = self.step_index as f64 * self.integration.time_step;
+        if t >= self.integration.time_limit {
+            return Err(Error::TimeLimit {
+                t_max: self.integration.time_limit,
+            });
         }
         Ok(t)
     }

@@ -97,7 +97,7 @@ pub(super) fn stage_wind<M: MeanWindOf, G: GustModel>(
         let at = FlowPoint {
             position,
             field,
-            reference_speed: wind.u_x(),
+            mean_speed: wind.mean_speed(),
         };
         gust.gust_in(clock, at, rng)
     } else {

@@ -50,9 +50,9 @@ pub fn gust_sampling_study_interruptible<C: CoefficientModel + Clone>(
     interrupt: &Arc<AtomicBool>,
 ) -> Result<Vec<SamplingResult>> {
     let GustSpec::Uniform(base) = &scenario.gust else {
-        return Err(Error::InvalidParameter {
+        return Err(Error::InvalidSetting {
             name: "scenario.gust",
-            value: f64::NAN,
+            value: format!("{:?}", scenario.gust),
             reason: "the gust-sampling study needs uniform gusts",
         });
     };

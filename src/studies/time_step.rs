@@ -89,7 +89,7 @@ pub fn time_step_study<C: CoefficientModel, G: GustModel + Clone>(
         sc.integration.time_step = h;
         let mut sim = sc.simulation(coefficients)?;
         let wind = MeanWind {
-            reference_speed: wind_speed,
+            wind_speed,
             flight_wind_ratio: scenario.flight_wind_ratio()?,
         };
         sim.restart(scenario.initial_state, wind, crate::rng::flight_rng(0, 0))?;

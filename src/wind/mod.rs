@@ -56,7 +56,12 @@ use std::sync::Arc;
 
 /// The mean wind's scale: U_ref = r · V_H.
 ///
-/// `reference_speed` is V_H, the flight's initial (3-s gust, roof-height) wind speed that also
+/// The crate's names: `wind_speed` is V_H (here, in the scenario's `wind.speed`, the
+/// builders and the outcomes); `mean_speed` is U_ref = r V_H, the speed the mean field's
+/// normalised velocities are multiplied by ([`mean_speed`](Self::mean_speed),
+/// [`FlowPoint::mean_speed`](crate::gust::FlowPoint::mean_speed)).
+///
+/// `wind_speed` is V_H, the flight's initial (3-s gust, roof-height) wind speed that also
 /// normalises impact speeds (V̄ = |v|/V_H); `flight_wind_ratio` is r (default 1.0, the paper's
 /// assumption; r < 1 models shelter by the source building). The field's shape is a
 /// [`WindField`]; with the uniform field the wind is U_x = r V_H along +x everywhere.
@@ -65,25 +70,33 @@ use std::sync::Arc;
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MeanWind {
-    /// V_H, m/s (≥ 0).
-    pub reference_speed: f64,
+    /// V_H, m/s (≥ 0). Read also under its former name `reference_speed`.
+    #[cfg_attr(feature = "serde", serde(alias = "reference_speed"))]
+    pub wind_speed: f64,
     /// r, dimensionless (≥ 0).
     pub flight_wind_ratio: f64,
 }
 
 impl MeanWind {
     /// Mean wind of speed V_H with r = 1.
-    pub fn new(reference_speed: f64) -> Self {
+    pub fn new(wind_speed: f64) -> Self {
         Self {
-            reference_speed,
+            wind_speed,
             flight_wind_ratio: 1.0,
         }
     }
 
-    /// U_ref = U_x = r V_H, m/s.
+    /// U_ref = U_x = r V_H, the mean wind speed the flight flies in, m/s.
+    #[inline]
+    pub fn mean_speed(&self) -> f64 {
+        self.flight_wind_ratio * self.wind_speed
+    }
+
+    /// U_ref = r V_H, m/s: the former name of [`mean_speed`](Self::mean_speed).
+    #[deprecated(since = "0.3.0", note = "renamed `mean_speed` (U_ref = r V_H)")]
     #[inline]
     pub fn u_x(&self) -> f64 {
-        self.flight_wind_ratio * self.reference_speed
+        self.mean_speed()
     }
 
     /// Wind vector of the uniform field for dimensionless gust factors δ = (δ_u, δ_v, δ_w):
@@ -97,17 +110,17 @@ impl MeanWind {
     /// gust factors δ (both dimensionless, fractions of U_ref).
     #[inline]
     pub fn at(&self, normalised_mean: DVec3, gust: DVec3) -> DVec3 {
-        self.u_x() * (normalised_mean + gust)
+        self.mean_speed() * (normalised_mean + gust)
     }
 
     /// Checks V_H and r are finite and ≥ 0 (NaN wind is rejected).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming
-    /// `wind.reference_speed` or `wind.flight_wind_ratio` when not finite and ≥ 0.
+    /// `mean_wind.wind_speed` or `mean_wind.flight_wind_ratio` when not finite and ≥ 0.
     pub fn validate(&self) -> Result<()> {
-        non_negative("wind.reference_speed", self.reference_speed)?;
-        non_negative("wind.flight_wind_ratio", self.flight_wind_ratio)?;
+        non_negative("mean_wind.wind_speed", self.wind_speed)?;
+        non_negative("mean_wind.flight_wind_ratio", self.flight_wind_ratio)?;
         Ok(())
     }
 }
@@ -269,7 +282,7 @@ mod tests {
     #[test]
     fn uniform_field_reproduces_the_old_formula_bit_for_bit() {
         let w = MeanWind {
-            reference_speed: 41.3,
+            wind_speed: 41.3,
             flight_wind_ratio: 0.83,
         };
         let u_x = 0.83 * 41.3;

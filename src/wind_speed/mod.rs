@@ -72,7 +72,7 @@ impl Gumbel {
 }
 
 impl Distribution<f64> for Gumbel {
-    /// Inverse transform with p from [`open_unit_f64`] (one `next_u64`).
+    /// Inverse transform with p from the crate's open-interval uniform (the top 53 bits of one `next_u64`, see [`crate::rng`]).
     fn sample<R: rand::Rng + ?Sized>(&self, rng: &mut R) -> f64 {
         self.quantile(open_unit_f64(rng))
     }
