@@ -1,8 +1,9 @@
 //! The state derivative of docs/MODEL.md §2: Newton–Euler with quaternion kinematics.
 
+use crate::aero::AeroOptions;
 use crate::aero::{body_loads_scaled, LaneLoads};
 use crate::aero::{BodyLoads, CoefficientModel, FlightLane};
-use crate::environment::{AeroOptions, Environment};
+use crate::environment::Environment;
 use crate::lanes::{Lane, LaneState, Q4, V3};
 use crate::plate::Plate;
 use crate::state::RigidState;

@@ -73,8 +73,8 @@ pub use glam;
 
 /// The types most callers need.
 pub mod prelude {
-    pub use crate::aero::{AnalyticPlate, CoefficientModel, CoefficientTable};
-    pub use crate::environment::{AeroOptions, Environment};
+    pub use crate::aero::{AeroOptions, AnalyticPlate, CoefficientModel, CoefficientTable};
+    pub use crate::environment::Environment;
     pub use crate::error::{Error, Result};
     pub use crate::gust::{GustModel, GustSpec, NoGust, OuGust, PaperScheme, StagePattern, UniformGust};
     pub use crate::impact::{Impact, KineticEnergy, PlaneCrossing, Surface};

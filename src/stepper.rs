@@ -200,8 +200,9 @@ mod tests {
     /// not touch the other.
     #[test]
     fn paired_step_is_two_single_steps_bit_for_bit() {
+        use crate::aero::AeroOptions;
         use crate::aero::{AnalyticPlate, CoefficientTable};
-        use crate::environment::{AeroOptions, Environment};
+        use crate::environment::Environment;
         use crate::plate::Plate;
         use glam::DQuat;
         fn check<C: CoefficientModel>(model: &FlightModel<C>, rng: &mut rand_pcg::Pcg64Mcg) {
@@ -321,8 +322,9 @@ mod tests {
 
     #[test]
     fn stage_loop_is_the_written_out_rk4_bit_for_bit() {
+        use crate::aero::AeroOptions;
         use crate::aero::AnalyticPlate;
-        use crate::environment::{AeroOptions, Environment};
+        use crate::environment::Environment;
         use crate::plate::Plate;
         use glam::DQuat;
         let model = FlightModel::new(

@@ -7,7 +7,8 @@ use super::coefficients::{lift_slope_lanes, CoefficientModel};
 use super::flow::FlowAngles;
 #[cfg(test)]
 use super::sgn;
-use crate::environment::{AeroOptions, Environment};
+use crate::aero::AeroOptions;
+use crate::environment::Environment;
 use crate::lanes::{lane_pick, V3};
 use crate::plate::Plate;
 use glam::DVec3;

@@ -2,7 +2,8 @@
 //! up to 0.2 (every setting at the top level), never a mix of the two.
 
 use super::{IntegrationParameters, Scenario, Targets, WindSetup};
-use crate::environment::{AeroOptions, Environment};
+use crate::aero::AeroOptions;
+use crate::environment::Environment;
 use crate::error::Error;
 use crate::plate::Plate;
 use crate::state::RigidState;

@@ -28,7 +28,8 @@ pub use kordi::{
     PAPER_SIMULATED, RELEASE_POINT, ROOF_ANGLE_DEG, WIND_TUNNEL,
 };
 
-use crate::environment::{AeroOptions, Environment};
+use crate::aero::AeroOptions;
+use crate::environment::Environment;
 use crate::error::{Error, Result};
 use crate::gust::{GustModel, GustSpec};
 use crate::plate::Plate;

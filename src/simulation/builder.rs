@@ -2,9 +2,10 @@
 
 use super::detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
 use super::Simulation;
+use crate::aero::AeroOptions;
 use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::FlightModel;
-use crate::environment::{AeroOptions, Environment};
+use crate::environment::Environment;
 use crate::error::{Error, Result};
 use crate::gust::{GustModel, NoGust};
 use crate::plate::Plate;
