@@ -13,7 +13,7 @@ use windborne::montecarlo::{MonteCarlo, MonteCarloRun};
 use windborne::risk::{RiskLevels, Target, TargetHits};
 use windborne::scenario::{kordi_paper_scenario_deg, Scenario};
 use windborne::segment::HermiteSegment;
-use windborne::targets::{CustomTarget, Recorder, Terminal};
+use windborne::targets::{Building, BuildingSpec, CustomTarget, Recorder, Response, RoofContact, Terminal, Touch};
 use windborne::Error;
 
 const X: f64 = 20.0;
@@ -304,4 +304,114 @@ fn custom_targets_are_code_not_data() {
     assert!(err.contains("code, not data"), "{err}");
     value["targets"]["custom"] = serde_json::json!([]);
     assert_eq!(serde_json::from_value::<Scenario>(value).unwrap(), plain);
+}
+
+/// A flat platform: the top face y = `top` over x ∈ [x0, x1], z ∈ [−half_z, half_z], on which a
+/// panel slides or bounces by the roofs' own contact model (`RoofContact::respond`).
+#[derive(Debug)]
+struct Platform {
+    top: f64,
+    x: (f64, f64),
+    half_z: f64,
+    contact: RoofContact,
+}
+
+impl Platform {
+    fn over(&self, p: DVec3) -> bool {
+        (self.x.0..=self.x.1).contains(&p.x) && p.z.abs() <= self.half_z
+    }
+}
+
+impl Terminal for Platform {
+    fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {
+        if !(seg.p0.y > self.top && seg.p1.y <= self.top) {
+            return None;
+        }
+        let tau = seg.axis(1).first_crossing(self.top, 1.0)?;
+        self.over(seg.position(tau)).then_some(tau)
+    }
+    fn normal_at(&self, _: DVec3) -> DVec3 {
+        DVec3::Y
+    }
+    fn contains(&self, p: DVec3) -> bool {
+        self.over(p) && p.y < self.top
+    }
+    fn respond(&self, touch: &Touch) -> Response {
+        self.contact.respond(DVec3::Y, self.top, touch)
+    }
+}
+
+#[test]
+fn a_custom_terminal_slides_panels_as_the_built_in_roof_contact_does() {
+    // the same flat roof twice: a built-in building with the roof contact model, and a custom
+    // platform answering with `RoofContact::respond`; the two locate the touch with different
+    // root finders (signed distance against y alone), so they agree to rounding, not bits
+    let (top, x, half_z) = (3.0, (10.0, 70.0), 200.0);
+    let roof = Building::new(BuildingSpec {
+        centre: DVec3::new(0.5 * (x.0 + x.1), 0.0, 0.0),
+        width: x.1 - x.0,
+        length: 2.0 * half_z,
+        heading: 0.0,
+        eave_height: top,
+        ridge_height: top,
+    })
+    .unwrap();
+    let mut built_in = with_targets(Vec::new());
+    built_in.targets.buildings = vec![roof];
+    built_in.targets.roof_contact = Some(RoofContact::KORDI);
+    let platform = Platform {
+        top,
+        x,
+        half_z,
+        contact: RoofContact::KORDI,
+    };
+    let custom = with_targets(vec![CustomTarget::terminal(platform)]);
+    let (mut compared, mut slid_off) = (0, 0);
+    for index in 0..60 {
+        let mut a = built_in.flight(AnalyticPlate::default(), 7, index).unwrap();
+        let mut b = custom.flight(AnalyticPlate::default(), 7, index).unwrap();
+        let (ia, ib) = (a.run_to_impact().unwrap(), b.run_to_impact().unwrap());
+        // a wall of the building is not part of the platform
+        if matches!(ia.surface(), Surface::Building { face, .. } if !face.is_roof()) {
+            continue;
+        }
+        compared += 1;
+        // at the roof's edge the building's solid and the platform's face may count one touch
+        // differently (measured: flight 22, 11 against 10, landing 4e-9 m apart)
+        assert!(a.roof_touches().abs_diff(b.target_touches()) <= 1, "flight {index}");
+        assert!(
+            a.roof_touches() > 0 || ia.surface() == Surface::Ground,
+            "flight {index}"
+        );
+        match ia.surface() {
+            Surface::Ground => assert_eq!(ib.surface(), Surface::Ground, "flight {index}"),
+            _ => assert_eq!(ib.surface(), Surface::Target { index: 0 }, "flight {index}"),
+        }
+        slid_off += usize::from(ia.surface() == Surface::Ground && a.roof_touches() > 0);
+        let d = (ia.position() - ib.position()).length();
+        assert!(d < 1e-6, "flight {index}: {d} m apart");
+    }
+    assert!(compared > 50, "{compared}");
+    // both outcomes of a touch are exercised: panels at rest on the roof and panels that slid off
+    assert!(slid_off > 0, "no panel slid off");
+    // on a rough platform (μ = 10) the panels come to rest and end there, on the target
+    let rough = with_targets(vec![CustomTarget::terminal(Platform {
+        top,
+        x,
+        half_z,
+        contact: RoofContact::new(0.0, 10.0).unwrap(),
+    })]);
+    let rests = (0..60)
+        .filter(|&i| {
+            let impact = rough
+                .flight(AnalyticPlate::default(), 7, i)
+                .unwrap()
+                .run_to_impact()
+                .unwrap();
+            impact.surface() == Surface::Target { index: 0 } && (impact.position().y - top).abs() < 1e-6
+        })
+        .count();
+    assert!(rests > 30, "{rests} of 60 at rest");
+    // and the Monte Carlo engine gives the same on 1 and 2 threads
+    assert_eq!(bits(&run(&custom, 1)), bits(&run(&custom, 2)));
 }

@@ -340,6 +340,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             step_index: 0,
             contact: None,
             roof_touches: 0,
+            target_touches: 0,
         };
         sim.restart_with(initial, wind, None)?;
         Ok(sim)

@@ -13,7 +13,7 @@ use crate::impact::{Contact, Surface};
 use crate::segment::{first_root, HermiteSegment};
 use crate::state::RigidState;
 use crate::targets::RoofResolution;
-use crate::targets::{Facade, FacadePass, Recorder, TargetPass, Terminal};
+use crate::targets::{Facade, FacadePass, Recorder, Response, TargetPass, Terminal, Touch};
 use glam::DVec3;
 use std::sync::Arc;
 
@@ -262,6 +262,30 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         }
     }
 
+    /// The state the flight goes on from after touching custom terminal `index` at τ = `tau`
+    /// of `seg`, when the target's [`Terminal::respond`] continues it; `None` when the touch
+    /// ends the flight (the default response, or a continued position inside the target).
+    #[inline(never)]
+    fn custom_response(&self, index: usize, seg: &HermiteSegment, tau: f64, next: &RigidState) -> Option<RigidState> {
+        let target = self.terminals.get(index);
+        let touch = Touch {
+            position: seg.position(tau),
+            velocity: seg.velocity(tau),
+            end_position: next.position,
+            end_velocity: next.velocity,
+            time_step: self.integration.time_step,
+            gravity: self.model.environment().gravity,
+        };
+        match target.respond(&touch) {
+            Response::Continue { position, velocity } if !target.contains(position) => Some(RigidState {
+                position,
+                velocity,
+                ..*next
+            }),
+            _ => None,
+        }
+    }
+
     /// Takes the step from `t` to the RK4 result `next`: locates events inside it and
     /// returns true when the flight ended there.
     #[inline]
@@ -285,6 +309,14 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         if let Some((tau, Hit::Building(index))) = hit {
             if let Some(state) = self.roof_resolution(index, &seg, tau, &next) {
                 self.roof_touches += 1;
+                self.state = state;
+                self.step_index += 1;
+                return Ok(false);
+            }
+        }
+        if let Some((tau, Hit::Target(index))) = hit {
+            if let Some(state) = self.custom_response(index, &seg, tau, &next) {
+                self.target_touches += 1;
                 self.state = state;
                 self.step_index += 1;
                 return Ok(false);

@@ -130,6 +130,8 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     contact: Option<Contact>,
     /// Roof contacts resolved by `roof_contact` so far in this flight.
     roof_touches: u32,
+    /// Custom-terminal contacts that the target continued so far in this flight.
+    target_touches: u32,
 }
 
 impl Simulation {
@@ -202,6 +204,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// roof contact model; 0 without one.
     pub fn roof_touches(&self) -> u32 {
         self.roof_touches
+    }
+    /// How many times this flight has touched a custom terminal target that continued it
+    /// ([`Terminal::respond`](crate::targets::Terminal::respond)); 0 without one.
+    pub fn target_touches(&self) -> u32 {
+        self.target_touches
     }
     /// The facades.
     pub fn facades(&self) -> &[Facade] {
@@ -297,6 +304,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.step_index = 0;
         self.contact = None;
         self.roof_touches = 0;
+        self.target_touches = 0;
         self.planes.reset();
         self.facades.reset();
         self.recorders.reset();

@@ -105,6 +105,24 @@ impl RoofContact {
         Ok(())
     }
 
+    /// This contact model applied to a custom [`Terminal`](super::Terminal)'s contact
+    /// `touch` on a flat face of outward unit normal `normal` and offset `plane` (points p
+    /// of the face have normal·p = plane): the roofs' bounce and slide of docs/MODEL.md §5,
+    /// with g h as the resting speed; a panel that comes to rest ends the flight
+    /// ([`Response::End`](super::Response::End)).
+    pub fn respond(&self, normal: DVec3, plane: f64, touch: &super::Touch) -> super::Response {
+        match self.resolve(
+            normal,
+            plane,
+            touch.velocity,
+            (touch.end_position, touch.end_velocity),
+            touch.gravity * touch.time_step,
+        ) {
+            RoofResolution::Continue { position, velocity } => super::Response::Continue { position, velocity },
+            RoofResolution::Rest => super::Response::End,
+        }
+    }
+
     /// Resolves a roof contact (steps 1–5 of the [type's documentation](RoofContact)): `normal` the
     /// roof's outward unit normal, `plane` its offset (points p of the plane have
     /// normal·p = plane), `contact_velocity` the Hermite velocity at the first touch, `end`

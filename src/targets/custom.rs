@@ -67,6 +67,49 @@ pub trait Terminal: fmt::Debug + Send + Sync {
         let _ = position;
         false
     }
+    /// What the contact `touch` does (default [`Response::End`]: the flight ends there). A
+    /// target the panel bounces or slides off answers [`Response::Continue`], for example
+    /// with [`RoofContact::respond`](super::RoofContact::respond), the roofs' own contact
+    /// model; a continued state inside the target ([`contains`](Self::contains)) ends the
+    /// flight instead.
+    fn respond(&self, touch: &Touch) -> Response {
+        let _ = touch;
+        Response::End
+    }
+}
+
+/// A contact of the centroid with a [`Terminal`] inside a step, as
+/// [`Terminal::respond`] sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Touch {
+    /// Centroid position at the first touch (the step's Hermite interpolant), m.
+    pub position: DVec3,
+    /// Centroid velocity at the first touch, m/s.
+    pub velocity: DVec3,
+    /// Position at the end of the free RK4 step (as if there were no target), m.
+    pub end_position: DVec3,
+    /// Velocity at the end of the free step, m/s.
+    pub end_velocity: DVec3,
+    /// The step h, s.
+    pub time_step: f64,
+    /// Gravity g, m/s².
+    pub gravity: f64,
+}
+
+/// What a [`Terminal`] does with a contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Response {
+    /// The flight ends at the contact.
+    End,
+    /// The flight goes on from the end of the step with this position and velocity (the
+    /// orientation and the angular velocity are the free step's).
+    Continue {
+        /// Centroid position at the end of the step, m.
+        position: DVec3,
+        /// Centroid velocity at the end of the step, m/s.
+        velocity: DVec3,
+    },
 }
 
 /// A target that records every pass of the centroid without ending the flight: a window, a

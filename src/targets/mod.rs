@@ -24,5 +24,5 @@ pub use contact::RoofContact;
 pub(crate) use contact::RoofResolution;
 #[cfg(feature = "serde")]
 pub(crate) use custom::serde_form;
-pub use custom::{CustomTarget, Recorder, TargetPass, Terminal};
+pub use custom::{CustomTarget, Recorder, Response, TargetPass, Terminal, Touch};
 pub use facade::{Facade, FacadePass, FacadeSpec};
