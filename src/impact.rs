@@ -1,4 +1,13 @@
 //! What a flight reports: the impact and the vertical-plane crossings (docs/MODEL.md §5).
+//!
+//! Three records of a flight's end, each with its own job:
+//! * [`Contact`]: the state at the first contact with a solid surface, located inside the
+//!   step (what [`Simulation::contact`](crate::simulation::Simulation::contact) holds; no
+//!   allocation).
+//! * [`Impact`]: one flight's report: the contact with the plate's speed, momentum and
+//!   energy, and every crossing and pass of the flight.
+//! * [`FlightOutcome`](crate::montecarlo::FlightOutcome): a Monte Carlo flight's row: its
+//!   index and sampled V_H, the contact's quantities and the normalised speeds V̄ = |v|/V_H.
 
 use crate::plate::Plate;
 use crate::state::canonical;
