@@ -64,14 +64,6 @@ const TASK: u64 = 128;
 /// `WINDOW` · `TASK` flights' worth, one `BATCH`).
 const WINDOW: u64 = BATCH / TASK;
 
-/// How a flight's start went (configuration errors are apart: the `Err` of a `Result<Start>`).
-enum Start {
-    /// Started, with its V_H, m/s.
-    Flying(f64),
-    /// Failed before its first step, with its V_H, m/s.
-    Failed(FailureKind, f64),
-}
-
 /// How a flight ended: (V_H, contact), or the failure with the sampled V_H.
 pub(crate) type Flown = std::result::Result<(f64, Contact), (FailureKind, f64)>;
 
@@ -233,27 +225,29 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
         self.scenario.prototype(&self.coefficients)
     }
 
-    /// Draws V_H for flight `index` and starts the flight on `sim`: [`Start::Flying`], or
-    /// [`Start::Failed`] for a flight that failed before its first step (a property of the
-    /// flight, kept with its V_H).
-    ///
-    /// # Errors
-    /// A configuration error, one that is not a property of the flight
-    /// ([`FailureKind::of`] has no kind for it): it ends the run.
+    /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight
+    /// that failed before its first step (with the sampled V_H).
     #[inline]
-    fn begin(&self, sim: &mut Simulation<G, &C>, index: u64) -> Result<Start> {
+    ///
+    /// The outer error is one that is not a property of the flight ([`FailureKind::of`] has no
+    /// kind for it): it ends the run.
+    fn begin(
+        &self,
+        sim: &mut Simulation<G, &C>,
+        index: u64,
+    ) -> std::result::Result<f64, std::result::Result<(FailureKind, f64), Error>> {
         let mut rng = flight_rng(self.seed, index);
         let v_h = self.wind_speed.sample_speed(&mut rng);
         if !(v_h.is_finite() && v_h > 0.0) {
-            return Ok(Start::Failed(FailureKind::InvalidWindSpeed, v_h));
+            return Err(Ok((FailureKind::InvalidWindSpeed, v_h)));
         }
         let wind = MeanWind {
             wind_speed: v_h,
             flight_wind_ratio: self.flight_wind_ratio,
         };
         match sim.restart(self.scenario.initial_state, wind, rng) {
-            Ok(()) => Ok(Start::Flying(v_h)),
-            Err(e) => FailureKind::of(&e).map(|k| Start::Failed(k, v_h)).ok_or(e),
+            Ok(()) => Ok(v_h),
+            Err(e) => Err(FailureKind::of(&e).map(|k| (k, v_h)).ok_or(e)),
         }
     }
 
@@ -282,9 +276,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                 while lane.is_none() && next < range.end {
                     let i = next;
                     next += 1;
-                    match self.begin(sim, i)? {
-                        Start::Flying(v_h) => *lane = Some((i, v_h)),
-                        Start::Failed(kind, v_h) => slots[(i - start) as usize] = Some(make(sim, i, Err((kind, v_h)))),
+                    match self.begin(sim, i) {
+                        Ok(v_h) => *lane = Some((i, v_h)),
+                        Err(Ok(failed)) => slots[(i - start) as usize] = Some(make(sim, i, Err(failed))),
+                        Err(Err(e)) => return Err(e),
                     }
                 }
             }

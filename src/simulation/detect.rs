@@ -306,21 +306,22 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.planes.record(&seg, t, limit);
         self.facades.record(&seg, t, limit);
         self.recorders.record(&seg, t, limit);
-        if let Some((tau, Hit::Building(index))) = hit {
-            if let Some(state) = self.roof_resolution(index, &seg, tau, &next) {
-                self.roof_touches += 1;
-                self.state = state;
-                self.step_index += 1;
-                return Ok(false);
-            }
-        }
-        if let Some((tau, Hit::Target(index))) = hit {
-            if let Some(state) = self.custom_response(index, &seg, tau, &next) {
-                self.target_touches += 1;
-                self.state = state;
-                self.step_index += 1;
-                return Ok(false);
-            }
+        // a touch that does not end the flight: a roof under the roof contact model, or a
+        // custom terminal that continues it (both out of line: the common step has no touch)
+        let goes_on = match hit {
+            Some((tau, Hit::Building(index))) if self.roof_contact.is_some() => self
+                .roof_resolution(index, &seg, tau, &next)
+                .map(|s| (s, &mut self.roof_touches)),
+            Some((tau, Hit::Target(index))) => self
+                .custom_response(index, &seg, tau, &next)
+                .map(|s| (s, &mut self.target_touches)),
+            _ => None,
+        };
+        if let Some((state, touches)) = goes_on {
+            *touches += 1;
+            self.state = state;
+            self.step_index += 1;
+            return Ok(false);
         }
         if let Some((tau, target)) = hit {
             let position = seg.position(tau);
