@@ -334,7 +334,10 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             buildings: sc.targets.buildings,
             roof_contact: sc.targets.roof_contact,
             facades: FacadeLog::new(sc.targets.facades),
-            terminals: CustomTerminals(terminals),
+            terminals: CustomTerminals {
+                index: terminals.iter().map(|(k, _)| *k).collect(),
+                targets: terminals.into_iter().map(|(_, t)| t).collect(),
+            },
             recorders: CustomRecorders::new(recorders),
             state: initial,
             step_index: 0,

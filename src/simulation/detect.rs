@@ -12,7 +12,6 @@ use crate::impact::PlaneCrossing;
 use crate::impact::{Contact, Surface};
 use crate::segment::{first_root, HermiteSegment};
 use crate::state::RigidState;
-use crate::targets::RoofResolution;
 use crate::targets::{Facade, FacadePass, Recorder, Response, TargetPass, Terminal, Touch};
 use glam::DVec3;
 use std::sync::Arc;
@@ -46,26 +45,18 @@ pub(crate) fn earliest<E: Terminal, K: Copy>(
     }
 }
 
-/// The scenario's custom terminal targets, each with its index among the custom targets.
+/// The scenario's custom terminal targets, with the index of each among the custom targets.
 #[derive(Debug, Clone, Default)]
-pub(crate) struct CustomTerminals(pub(crate) Vec<(usize, Arc<dyn Terminal>)>);
+pub(crate) struct CustomTerminals {
+    pub(crate) targets: Vec<Arc<dyn Terminal>>,
+    pub(crate) index: Vec<usize>,
+}
 
 impl CustomTerminals {
-    /// The first contact on `seg` earlier than `hit`'s (ties keep the earlier target).
-    #[inline]
-    pub(crate) fn earliest(&self, seg: &HermiteSegment, hit: &mut Option<(f64, Hit)>) {
-        for (k, e) in &self.0 {
-            if let Some(t) = e.first_contact(seg) {
-                if hit.is_none_or(|(th, _)| t < th) {
-                    *hit = Some((t, Hit::Target(*k)));
-                }
-            }
-        }
-    }
     /// The custom target `index`.
     pub(crate) fn get(&self, index: usize) -> &dyn Terminal {
-        let (_, t) = self.0.iter().find(|(k, _)| *k == index).expect("a listed target");
-        t.as_ref()
+        let k = self.index.iter().position(|&i| i == index).expect("a listed target");
+        self.targets[k].as_ref()
     }
 }
 
@@ -232,10 +223,37 @@ impl FacadeLog {
 
 /// The end of a step: its events located, the flight ended or resolved off a roof.
 impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
+    /// The contact at τ = `tau` of `seg`, the step to the free RK4 result `next`, as a
+    /// terminal's response sees it.
+    fn touch(&self, seg: &HermiteSegment, tau: f64, next: &RigidState) -> Touch {
+        Touch {
+            position: seg.position(tau),
+            velocity: seg.velocity(tau),
+            end_position: next.position,
+            end_velocity: next.velocity,
+            time_step: self.integration.time_step,
+            gravity: self.model.environment().gravity,
+        }
+    }
+
+    /// The state a flight goes on from after a touch answered by `response`: the free step
+    /// `next` with the response's position and velocity, unless that position is `inside`
+    /// the target (then, as for [`Response::End`], `None`: the touch ends the flight).
+    fn going_on(response: Response, next: &RigidState, inside: impl Fn(DVec3) -> bool) -> Option<RigidState> {
+        match response {
+            Response::Continue { position, velocity } if !inside(position) => Some(RigidState {
+                position,
+                velocity,
+                ..*next
+            }),
+            _ => None,
+        }
+    }
+
     /// The state the flight goes on from after touching building `index` at τ = `tau` of
-    /// `seg` (the step to the free RK4 result `next`), when the roof contact model resolves
-    /// the touch; `None` when the touch ends the flight (no model, a wall, the panel at rest,
-    /// or a corrected position still inside the solid).
+    /// `seg`, when the roof contact model resolves the touch; `None` when the touch ends the
+    /// flight (no model, a wall, the panel at rest, or a corrected position still inside the
+    /// solid).
     #[inline(never)]
     fn roof_resolution(&self, index: usize, seg: &HermiteSegment, tau: f64, next: &RigidState) -> Option<RigidState> {
         let model = self.roof_contact?;
@@ -245,21 +263,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             return None;
         }
         let (normal, plane) = building.face_plane(face);
-        let resting = self.model.environment().gravity * self.integration.time_step;
-        match model.resolve(
-            normal,
-            plane,
-            seg.velocity(tau),
-            (next.position, next.velocity),
-            resting,
-        ) {
-            RoofResolution::Continue { position, velocity } if !building.contains(position) => Some(RigidState {
-                position,
-                velocity,
-                ..*next
-            }),
-            _ => None,
-        }
+        let response = model.respond(normal, plane, &self.touch(seg, tau, next));
+        Self::going_on(response, next, |p| building.contains(p))
     }
 
     /// The state the flight goes on from after touching custom terminal `index` at τ = `tau`
@@ -268,22 +273,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     #[inline(never)]
     fn custom_response(&self, index: usize, seg: &HermiteSegment, tau: f64, next: &RigidState) -> Option<RigidState> {
         let target = self.terminals.get(index);
-        let touch = Touch {
-            position: seg.position(tau),
-            velocity: seg.velocity(tau),
-            end_position: next.position,
-            end_velocity: next.velocity,
-            time_step: self.integration.time_step,
-            gravity: self.model.environment().gravity,
-        };
-        match target.respond(&touch) {
-            Response::Continue { position, velocity } if !target.contains(position) => Some(RigidState {
-                position,
-                velocity,
-                ..*next
-            }),
-            _ => None,
-        }
+        let response = target.respond(&self.touch(seg, tau, next));
+        Self::going_on(response, next, |p| target.contains(p))
     }
 
     /// Takes the step from `t` to the RK4 result `next`: locates events inside it and
@@ -300,7 +291,8 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         let mut hit: Option<(f64, Hit)> = None;
         earliest(std::slice::from_ref(&self.ground), &seg, |_| Hit::Ground, &mut hit);
         earliest(&self.buildings, &seg, Hit::Building, &mut hit);
-        self.terminals.earliest(&seg, &mut hit);
+        let custom = &self.terminals.index;
+        earliest(&self.terminals.targets, &seg, |k| Hit::Target(custom[k]), &mut hit);
         // the recorders, up to the contact
         let limit = hit.map_or(f64::INFINITY, |(t, _)| t);
         self.planes.record(&seg, t, limit);

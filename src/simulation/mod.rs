@@ -268,7 +268,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             });
         }
         check_outside(&self.buildings, initial.position)?;
-        for (index, t) in &self.terminals.0 {
+        for (index, t) in self.terminals.index.iter().zip(&self.terminals.targets) {
             if t.contains(initial.position) {
                 return Err(Error::InvalidParameter {
                     name: "initial_state.position",

@@ -52,7 +52,7 @@ pub struct RoofContact {
 
 /// What a roof contact did to the end of a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum RoofResolution {
+enum RoofResolution {
     /// The flight goes on from this position and velocity.
     Continue {
         /// Position on or just above the roof plane, m.
@@ -127,7 +127,7 @@ impl RoofContact {
     /// roof's outward unit normal, `plane` its offset (points p of the plane have
     /// normal·p = plane), `contact_velocity` the Hermite velocity at the first touch, `end`
     /// the free step's end position and velocity, `resting_speed` g h.
-    pub(crate) fn resolve(
+    fn resolve(
         &self,
         normal: DVec3,
         plane: f64,

@@ -131,6 +131,26 @@ pub trait Recorder: fmt::Debug + Send + Sync {
     }
 }
 
+/// A shared terminal (the form a scenario holds it in) is a terminal.
+impl<T: Terminal + ?Sized> Terminal for Arc<T> {
+    #[inline]
+    fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {
+        (**self).first_contact(seg)
+    }
+    fn normal_at(&self, position: DVec3) -> DVec3 {
+        (**self).normal_at(position)
+    }
+    fn surface_point(&self, position: DVec3) -> (f64, f64) {
+        (**self).surface_point(position)
+    }
+    fn contains(&self, position: DVec3) -> bool {
+        (**self).contains(position)
+    }
+    fn respond(&self, touch: &Touch) -> Response {
+        (**self).respond(touch)
+    }
+}
+
 impl Terminal for Building {
     #[inline]
     fn first_contact(&self, seg: &HermiteSegment) -> Option<f64> {

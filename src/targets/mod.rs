@@ -21,7 +21,6 @@ mod facade;
 pub(crate) use building::check_outside;
 pub use building::{Building, BuildingSpec, Face};
 pub use contact::RoofContact;
-pub(crate) use contact::RoofResolution;
 #[cfg(feature = "serde")]
 pub(crate) use custom::serde_form;
 pub use custom::{CustomTarget, Recorder, Response, TargetPass, Terminal, Touch};
