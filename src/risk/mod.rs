@@ -165,6 +165,29 @@ pub struct TargetImpact {
     pub incidence_angle: f64,
 }
 
+/// Momentum m|v| (kg m/s) and translational energy ½ m |v|² (J) of a plate of mass `mass`
+/// passing a facade or a custom recorder at `velocity`: the one arithmetic of the stored and
+/// the streamed risk outputs, which must agree bit for bit.
+pub(crate) fn pass_severity(mass: f64, velocity: glam::DVec3) -> (f64, f64) {
+    let speed = velocity.length();
+    (mass * speed, 0.5 * mass * speed * speed)
+}
+
+impl TargetImpact {
+    /// The impact record of flight `index`'s pass at `point` with `velocity` (m/s).
+    fn of_pass(index: u64, point: (f64, f64), mass: f64, velocity: glam::DVec3, incidence_angle: f64) -> Self {
+        let (momentum, energy) = pass_severity(mass, velocity);
+        Self {
+            index,
+            face: None,
+            point,
+            momentum,
+            energy,
+            incidence_angle,
+        }
+    }
+}
+
 fn check_index(name: &'static str, index: usize, count: usize) -> Result<()> {
     if index < count {
         Ok(())
@@ -256,15 +279,13 @@ impl TargetHits {
             .iter()
             .filter_map(|o: &FlightOutcome| {
                 let p = o.facade_passes.iter().find(|p| p.facade == facade && p.inbound)?;
-                let speed = p.velocity.length();
-                Some(TargetImpact {
-                    index: o.index,
-                    face: None,
-                    point: (p.lateral, p.height),
-                    momentum: mass * speed,
-                    energy: 0.5 * mass * speed * speed,
-                    incidence_angle: p.incidence_angle,
-                })
+                Some(TargetImpact::of_pass(
+                    o.index,
+                    (p.lateral, p.height),
+                    mass,
+                    p.velocity,
+                    p.incidence_angle,
+                ))
             })
             .collect();
         Ok(Self::new(Target::Facade(facade), run, impacts))
@@ -298,15 +319,13 @@ impl TargetHits {
                     });
                 }
                 let p = o.target_passes.iter().find(|p| p.target == target && p.inbound)?;
-                let speed = p.velocity.length();
-                Some(TargetImpact {
-                    index: o.index,
-                    face: None,
-                    point: p.surface_point,
-                    momentum: mass * speed,
-                    energy: 0.5 * mass * speed * speed,
-                    incidence_angle: p.incidence_angle,
-                })
+                Some(TargetImpact::of_pass(
+                    o.index,
+                    p.surface_point,
+                    mass,
+                    p.velocity,
+                    p.incidence_angle,
+                ))
             })
             .collect();
         Ok(Self::new(Target::Custom(target), run, impacts))

@@ -8,7 +8,7 @@
 //! probabilities derived from them are those [`TargetHits`](super::TargetHits) gives from the
 //! stored outcomes at the same levels, bit for bit (tested).
 
-use super::{Exceedance, HitProbability, Target};
+use super::{pass_severity, Exceedance, HitProbability, Target};
 use crate::aero::CoefficientModel;
 use crate::error::{Error, Result};
 use crate::gust::ParallelGust;
@@ -301,22 +301,25 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             |sim, _, flown| {
                 let mut hits = Vec::new();
                 if let Ok((_, c)) = flown {
-                    let (_, momentum, energy) = c.severity(sim.model().plate());
-                    match c.surface {
-                        Surface::Building { index, face } => hits.push((index, Some(face), momentum, energy.total())),
-                        Surface::Target { index } => hits.push((custom + index, None, momentum, energy.total())),
-                        _ => {}
+                    let target = match c.surface {
+                        Surface::Building { index, face } => Some((index, Some(face))),
+                        Surface::Target { index } => Some((custom + index, None)),
+                        _ => None,
+                    };
+                    if let Some((k, face)) = target {
+                        let (_, momentum, energy) = c.severity(sim.model().plate());
+                        hits.push((k, face, momentum, energy.total()));
                     }
                     for (k, _) in sim.facades().iter().enumerate() {
                         if let Some(p) = sim.facade_passes().iter().find(|p| p.facade == k && p.inbound) {
-                            let speed = p.velocity.length();
-                            hits.push((buildings + k, None, mass * speed, 0.5 * mass * speed * speed));
+                            let (momentum, energy) = pass_severity(mass, p.velocity);
+                            hits.push((buildings + k, None, momentum, energy));
                         }
                     }
                     for &k in &recorders {
                         if let Some(p) = sim.target_passes().iter().find(|p| p.target == k && p.inbound) {
-                            let speed = p.velocity.length();
-                            hits.push((custom + k, None, mass * speed, 0.5 * mass * speed * speed));
+                            let (momentum, energy) = pass_severity(mass, p.velocity);
+                            hits.push((custom + k, None, momentum, energy));
                         }
                     }
                 }

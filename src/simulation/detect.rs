@@ -12,7 +12,7 @@ use crate::impact::PlaneCrossing;
 use crate::impact::{Contact, Surface};
 use crate::segment::{first_root, HermiteSegment};
 use crate::state::RigidState;
-use crate::targets::{Facade, FacadePass, Recorder, Response, TargetPass, Terminal, Touch};
+use crate::targets::{pass_incidence, Facade, FacadePass, Recorder, Response, TargetPass, Terminal, Touch};
 use glam::DVec3;
 use std::sync::Arc;
 
@@ -93,11 +93,7 @@ impl CustomRecorders {
                     velocity,
                     surface_point: r.surface_point(position),
                     inbound: vn < 0.0,
-                    incidence_angle: if speed > 0.0 {
-                        (vn.abs() / speed).clamp(0.0, 1.0).acos()
-                    } else {
-                        0.0
-                    },
+                    incidence_angle: pass_incidence(vn, speed),
                 });
             });
         }

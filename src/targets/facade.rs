@@ -154,11 +154,18 @@ impl Facade {
             lateral,
             height,
             inbound: vn < 0.0,
-            incidence_angle: if speed > 0.0 {
-                (vn.abs() / speed).clamp(0.0, 1.0).acos()
-            } else {
-                0.0
-            },
+            incidence_angle: pass_incidence(vn, speed),
         }
+    }
+}
+
+/// The angle between a pass's velocity (speed `speed`, component `vn` along the surface
+/// normal) and the normal line, rad (0: head-on, π/2: grazing; 0 at rest): the incidence of
+/// a facade pass and of a custom recorder's.
+pub(crate) fn pass_incidence(vn: f64, speed: f64) -> f64 {
+    if speed > 0.0 {
+        (vn.abs() / speed).clamp(0.0, 1.0).acos()
+    } else {
+        0.0
     }
 }

@@ -24,4 +24,5 @@ pub use contact::RoofContact;
 #[cfg(feature = "serde")]
 pub(crate) use custom::serde_form;
 pub use custom::{CustomTarget, Recorder, Response, TargetPass, Terminal, Touch};
+pub(crate) use facade::pass_incidence;
 pub use facade::{Facade, FacadePass, FacadeSpec};
