@@ -57,7 +57,22 @@ pub(crate) struct ScenarioForm<G> {
     facades: Option<Vec<Facade>>,
 }
 
-/// A part given both nested and by its flat fields, or missing from both.
+/// The part `name`: its nested form, or one built by `flat` from the flat fields of versions
+/// up to 0.2 (`flat_given`: any of them is present), never both.
+fn part<T>(
+    name: &'static str,
+    nested: Option<T>,
+    flat_given: bool,
+    flat: impl FnOnce() -> Result<T, Error>,
+) -> Result<T, Error> {
+    match nested {
+        Some(_) if flat_given => Err(mixed(name)),
+        Some(p) => Ok(p),
+        None => flat(),
+    }
+}
+
+/// A part given both nested and by its flat fields.
 fn mixed(part: &'static str) -> Error {
     Error::InvalidSetting {
         name: part,
@@ -88,42 +103,37 @@ impl<G> TryFrom<ScenarioForm<G>> for Scenario<G> {
             || f.speed_definition.is_some()
             || f.wind_field.is_some()
             || f.surface_pressure.is_some();
-        let wind = match f.wind {
-            Some(_) if flat_wind => return Err(mixed("scenario.wind")),
-            Some(w) => w,
-            None => WindSetup {
+        let wind = part("scenario.wind", f.wind, flat_wind, || {
+            Ok(WindSetup {
                 speed: f.wind_speed.ok_or_else(|| missing("scenario.wind"))?,
                 definition: f.speed_definition.unwrap_or_default(),
                 field: f.wind_field.unwrap_or_default(),
                 surface_pressure: f.surface_pressure,
-            },
-        };
-        let integration = match f.integration {
-            Some(_) if f.time_step.is_some() || f.time_limit.is_some() => return Err(mixed("scenario.integration")),
-            Some(i) => i,
-            None => IntegrationParameters {
+            })
+        })?;
+        let flat_integration = f.time_step.is_some() || f.time_limit.is_some();
+        let integration = part("scenario.integration", f.integration, flat_integration, || {
+            Ok(IntegrationParameters {
                 time_step: f.time_step.ok_or_else(|| missing("scenario.integration"))?,
                 time_limit: f.time_limit.ok_or_else(|| missing("scenario.integration"))?,
-            },
-        };
+            })
+        })?;
         let flat_targets = f.ground_height.is_some()
             || f.planes.is_some()
             || f.buildings.is_some()
             || f.roof_contact.is_some()
             || f.facades.is_some();
-        let targets = match f.targets {
-            Some(_) if flat_targets => return Err(mixed("scenario.targets")),
-            Some(t) => t,
+        let targets = part("scenario.targets", f.targets, flat_targets, || {
             // the flat form required the ground and the planes
-            None => Targets {
+            Ok(Targets {
                 ground_height: f.ground_height.ok_or_else(|| missing("scenario.targets"))?,
                 planes: f.planes.ok_or_else(|| missing("scenario.targets"))?,
                 buildings: f.buildings.unwrap_or_default(),
                 roof_contact: f.roof_contact,
                 facades: f.facades.unwrap_or_default(),
                 custom: Vec::new(),
-            },
-        };
+            })
+        })?;
         Ok(Scenario {
             name: f.name,
             plate: f.plate,
