@@ -82,86 +82,158 @@ pub enum Error {
     Interrupted,
     /// A coefficient table could not be built or loaded.
     #[error("coefficient table: {0}")]
-    Table(#[from] TableError),
+    Table(DataError),
     /// A gridded wind field could not be built or loaded.
     #[error("gridded wind field: {0}")]
-    Grid(#[from] GridError),
+    Grid(DataError),
+    /// A roof pressure map could not be built or loaded.
+    #[error("roof pressure map: {0}")]
+    RoofPressure(DataError),
 }
 
-/// Problems with a gridded wind field ([`GriddedField`](crate::wind::GriddedField)) or its
-/// files.
+/// A node of gridded data, named in the data's own coordinates (for [`DataError`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Node {
+    /// A node of a coefficient table: angle of attack ε and tilt γ, degrees.
+    Angles {
+        /// Angle of attack, degrees.
+        epsilon_deg: f64,
+        /// Tilt angle, degrees.
+        gamma_deg: f64,
+    },
+    /// A node of a gridded wind field: a point in the scenario's frame, m.
+    Point {
+        /// x, m.
+        x: f64,
+        /// y (up), m.
+        y: f64,
+        /// z, m.
+        z: f64,
+    },
+    /// A node of a roof pressure map: roof coordinates along the wind (u) and across it (w),
+    /// m.
+    Roof {
+        /// Along-wind roof coordinate, m.
+        u: f64,
+        /// Cross-wind roof coordinate, m.
+        w: f64,
+    },
+}
+
+impl std::fmt::Display for Node {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Node::Angles { epsilon_deg, gamma_deg } => {
+                write!(f, "epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg")
+            }
+            Node::Point { x, y, z } => write!(f, "({x}, {y}, {z}) m"),
+            Node::Roof { u, w } => write!(f, "(u, w) = ({u}, {w}) m"),
+        }
+    }
+}
+
+/// Problems with gridded data or its files: a coefficient table
+/// ([`CoefficientTable`](crate::aero::CoefficientTable), inside [`Error::Table`]), a gridded
+/// wind field ([`GriddedField`](crate::wind::GriddedField), inside [`Error::Grid`]) or a roof
+/// pressure map ([`RoofPressureMap`](crate::wind::RoofPressureMap), inside
+/// [`Error::RoofPressure`]). One family for the three: the same fault has the same variant,
+/// and [`Node`] names a node in the data's own coordinates.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
-pub enum GridError {
-    /// The CSV header is not `x,y,z,u,v,w` optionally followed by `k` and `epsilon`.
-    #[error("line {line}: expected header `x,y,z,u,v,w[,k[,epsilon]]`, found `{found}`")]
+pub enum DataError {
+    /// The CSV has no header or not the expected one.
+    #[error("line {line}: expected header `{expected}`, found `{found}`")]
     Header {
         /// 1-based line number.
         line: usize,
-        /// The text found instead.
+        /// The header expected (optional columns in brackets).
+        expected: &'static str,
+        /// The text found instead (empty for an empty file).
         found: String,
     },
-    /// A row or a binary record is malformed (wrong column count, not a number, truncated).
+    /// A row or a binary record is malformed (wrong column count, not a number, truncated),
+    /// or in-memory columns do not fit together.
     #[error("line {line}: {message}")]
     Malformed {
-        /// 1-based line number (0 for a binary file).
+        /// 1-based line number (0 when not from a text file).
         line: usize,
         /// What is wrong.
         message: String,
     },
     /// A value is NaN or infinite.
-    #[error("non-finite `{column}` = {value} at node ({x}, {y}, {z}) m")]
+    #[error("non-finite `{column}` = {value} at node {node}")]
     NonFinite {
         /// Column name.
         column: &'static str,
         /// The value.
         value: f64,
-        /// Node x, m.
-        x: f64,
-        /// Node y, m.
-        y: f64,
-        /// Node z, m.
-        z: f64,
+        /// The node.
+        node: Node,
+    },
+    /// A value outside what the quantity can be (a flat plate's C_N or centre of pressure).
+    #[error("`{column}` = {value} at node {node} (line {line}) is outside {allowed}")]
+    OutOfRange {
+        /// Column name.
+        column: &'static str,
+        /// The value.
+        value: f64,
+        /// The node.
+        node: Node,
+        /// 1-based line number (0 when not from a file).
+        line: usize,
+        /// The allowed range, in words.
+        allowed: &'static str,
     },
     /// The same node appears twice.
-    #[error("duplicate node ({x}, {y}, {z}) m (line {line})")]
+    #[error("duplicate node {node} (line {line})")]
     Duplicate {
-        /// Node x, m.
-        x: f64,
-        /// Node y, m.
-        y: f64,
-        /// Node z, m.
-        z: f64,
-        /// 1-based line of the second occurrence.
+        /// The node.
+        node: Node,
+        /// 1-based line of the second occurrence (0 when not from a file).
         line: usize,
     },
     /// A node of the rectilinear grid is missing (a ragged or holed grid).
-    #[error("missing node ({x}, {y}, {z}) m: the grid is not a full rectilinear product of its axes")]
+    #[error("missing node {node}: the grid is not a full rectilinear product of its axes")]
     Hole {
-        /// Node x, m.
-        x: f64,
-        /// Node y, m.
-        y: f64,
-        /// Node z, m.
-        z: f64,
+        /// The node.
+        node: Node,
     },
     /// An axis is not strictly increasing or not finite.
     #[error("axis `{axis}` is not strictly increasing and finite at index {index} (value {value})")]
     NonMonotone {
-        /// `"x"`, `"y"` or `"z"`.
+        /// The axis, as its column is named.
         axis: &'static str,
         /// Index of the offending node.
         index: usize,
-        /// Its value, m.
+        /// Its value.
         value: f64,
     },
-    /// Fewer than four nodes on an axis (the cubic interpolation needs four).
-    #[error("axis `{axis}` has {count} node(s); at least 4 are needed")]
+    /// An axis does not cover the range the data must cover ([0, 90] degrees for a
+    /// coefficient table).
+    #[error("axis `{axis}` covers [{min}, {max}], which does not contain [{need_min}, {need_max}]")]
+    Coverage {
+        /// The axis, as its column is named.
+        axis: &'static str,
+        /// Smallest node.
+        min: f64,
+        /// Largest node.
+        max: f64,
+        /// Smallest value the axis must reach.
+        need_min: f64,
+        /// Largest value the axis must reach.
+        need_max: f64,
+    },
+    /// Too few nodes on an axis (including empty data): a table's bilinear lookup needs two, a
+    /// field's cubic interpolation four.
+    #[error("axis `{axis}` has {count} node(s); at least {needed} are needed")]
     TooFewNodes {
-        /// `"x"`, `"y"` or `"z"`.
+        /// The axis, as its column is named.
         axis: &'static str,
         /// Number of distinct nodes.
         count: usize,
+        /// Number needed.
+        needed: usize,
     },
     /// The number of values does not match the axes (a ragged binary file or array).
     #[error("`{what}` has {found} values; the axes need {expected}")]
@@ -173,8 +245,9 @@ pub enum GridError {
         /// Values needed.
         expected: usize,
     },
-    /// A binary file does not start with the format's magic bytes or has an unknown version.
-    #[error("not a windborne grid file: {message}")]
+    /// A binary file does not start with the format's magic bytes or has an unknown version,
+    /// or a serialised reference is ambiguous.
+    #[error("not a windborne data file: {message}")]
     Format {
         /// What is wrong.
         message: String,
@@ -197,99 +270,23 @@ pub enum GridError {
     },
 }
 
-/// Problems with a gridded coefficient table or its CSV file.
-#[derive(Debug, Clone, PartialEq, Error)]
-#[non_exhaustive]
-pub enum TableError {
-    /// The CSV has no header or the header is not `epsilon_deg,gamma_deg,c_n,h`.
-    #[error("line {line}: expected header `epsilon_deg,gamma_deg,c_n,h`, found `{found}`")]
-    Header {
-        /// 1-based line number.
-        line: usize,
-        /// The text found instead.
-        found: String,
-    },
-    /// A data row does not have four comma-separated numbers.
-    #[error("line {line}: {message}")]
-    Malformed {
-        /// 1-based line number.
-        line: usize,
-        /// What is wrong with the row.
-        message: String,
-    },
-    /// A value is NaN or infinite.
-    #[error("non-finite `{column}` = {value} at epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg")]
-    NonFinite {
-        /// Column name.
-        column: &'static str,
-        /// The value.
-        value: f64,
-        /// Node angle of attack, degrees.
-        epsilon_deg: f64,
-        /// Node tilt angle, degrees.
-        gamma_deg: f64,
-    },
-    /// A value outside what a flat plate's coefficients can be.
-    #[error("`{column}` = {value} at epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg (line {line}) is outside {allowed}")]
-    OutOfRange {
-        /// Column name (`c_n` or `h`).
-        column: &'static str,
-        /// The value.
-        value: f64,
-        /// Node angle of attack, degrees.
-        epsilon_deg: f64,
-        /// Node tilt angle, degrees.
-        gamma_deg: f64,
-        /// 1-based line number (0 when not from a file).
-        line: usize,
-        /// The allowed range, in words.
-        allowed: &'static str,
-    },
-    /// The same grid node appears twice.
-    #[error("duplicate node epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg (line {line})")]
-    Duplicate {
-        /// Node angle of attack, degrees.
-        epsilon_deg: f64,
-        /// Node tilt angle, degrees.
-        gamma_deg: f64,
-        /// 1-based line number of the second occurrence (0 when not from a file).
-        line: usize,
-    },
-    /// A node of the rectangular grid is missing.
-    #[error("missing node epsilon = {epsilon_deg} deg, gamma = {gamma_deg} deg: the grid has a hole")]
-    Hole {
-        /// Node angle of attack, degrees.
-        epsilon_deg: f64,
-        /// Node tilt angle, degrees.
-        gamma_deg: f64,
-    },
-    /// The grid does not cover [0, 90] degrees on an axis.
-    #[error("axis `{axis}` covers [{min}, {max}] deg, which does not contain [0, 90] deg")]
-    Coverage {
-        /// `"epsilon_deg"` or `"gamma_deg"`.
-        axis: &'static str,
-        /// Smallest node, degrees.
-        min: f64,
-        /// Largest node, degrees.
-        max: f64,
-    },
-    /// Fewer than two nodes on an axis (including an empty table).
-    #[error("axis `{axis}` has {count} node(s); at least 2 are needed")]
-    TooFewNodes {
-        /// `"epsilon_deg"` or `"gamma_deg"`.
-        axis: &'static str,
-        /// Number of distinct nodes.
-        count: usize,
-    },
-    /// Reading the file failed.
-    #[error("cannot read `{path}`: {message}")]
-    Io {
-        /// The path.
-        path: String,
-        /// The operating-system message.
-        message: String,
-    },
+impl DataError {
+    /// `wrap(self)`: the crate's error for this fault in the data `wrap` names (written at the
+    /// end of a constructor chain).
+    pub(crate) fn in_error(self, wrap: fn(DataError) -> Error) -> Error {
+        wrap(self)
+    }
 }
+
+/// The error family of coefficient tables until this release: now [`DataError`] inside
+/// [`Error::Table`].
+#[deprecated(note = "one family for gridded data: use `DataError` (inside `Error::Table`)")]
+pub type TableError = DataError;
+
+/// The error family of gridded wind fields until this release: now [`DataError`] inside
+/// [`Error::Grid`] (and [`Error::RoofPressure`] for roof pressure maps).
+#[deprecated(note = "one family for gridded data: use `DataError` (inside `Error::Grid`)")]
+pub type GridError = DataError;
 
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64> {

@@ -66,7 +66,9 @@ pub mod targets;
 pub mod wind;
 pub mod wind_speed;
 
-pub use error::{Error, Result, TableError};
+#[allow(deprecated)]
+pub use error::TableError;
+pub use error::{DataError, Error, Result};
 /// glam, whose `DVec3` and `DQuat` are in the API (positions, velocities, orientations), so
 /// that callers use the same version.
 pub use glam;

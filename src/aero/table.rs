@@ -2,7 +2,7 @@
 
 use super::coefficients::{AeroCoefficients, CoefficientModel};
 use super::flow::FlowAngles;
-use crate::error::TableError;
+use crate::error::{DataError, Error, Node, Result};
 use crate::nodes::Misfit;
 use crate::plate::Plate;
 use glam::DVec3;
@@ -50,15 +50,15 @@ struct TableSpec {
 
 #[cfg(feature = "serde")]
 impl TryFrom<TableSpec> for CoefficientTable {
-    type Error = TableError;
-    fn try_from(t: TableSpec) -> Result<Self, TableError> {
+    type Error = Error;
+    fn try_from(t: TableSpec) -> Result<Self> {
         let n = t.epsilon_deg.len() * t.gamma_deg.len();
         for (what, len) in [("c_n", t.c_n.len()), ("h", t.h.len())] {
             if len != n {
-                return Err(TableError::Malformed {
+                return Err(Error::Table(DataError::Malformed {
                     line: 0,
                     message: format!("`{what}` has {len} values for {n} (epsilon_deg, gamma_deg) nodes"),
-                });
+                }));
             }
         }
         let mut rows = Vec::with_capacity(n);
@@ -91,21 +91,23 @@ impl CoefficientTable {
     /// two nodes on an axis, or an axis that does not cover [0, 90].
     ///
     /// # Errors
-    /// [`TableError`]: a non-finite or impossible value, a duplicate node, a
-    /// hole, fewer than two nodes on an axis, an axis not covering [0, 90]°.
-    pub fn from_nodes(rows: &[(f64, f64, f64, f64)]) -> Result<Self, TableError> {
-        Self::from_numbered(rows.iter().map(|&r| (0usize, r)))
+    /// [`Error::Table`] holding the [`DataError`]: a non-finite or impossible value, a duplicate
+    /// node, a hole, fewer than two nodes on an axis, an axis not covering [0, 90]°.
+    pub fn from_nodes(rows: &[(f64, f64, f64, f64)]) -> Result<Self> {
+        Self::from_numbered(rows.iter().map(|&r| (0usize, r))).map_err(Error::Table)
     }
 
-    fn from_numbered(rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone) -> Result<Self, TableError> {
+    fn from_numbered(rows: impl Iterator<Item = (usize, (f64, f64, f64, f64))> + Clone) -> Result<Self, DataError> {
         for (line, (e, g, c, h)) in rows.clone() {
             for (column, value) in [("epsilon_deg", e), ("gamma_deg", g), ("c_n", c), ("h", h)] {
                 if !value.is_finite() {
-                    return Err(TableError::NonFinite {
+                    return Err(DataError::NonFinite {
                         column,
                         value,
-                        epsilon_deg: e,
-                        gamma_deg: g,
+                        node: Node::Angles {
+                            epsilon_deg: e,
+                            gamma_deg: g,
+                        },
                     });
                 }
             }
@@ -114,11 +116,13 @@ impl CoefficientTable {
                 ("h", h, 0.0, 0.5, "[0, 0.5] (centroid to leading edge)"),
             ] {
                 if !(lo..=hi).contains(&value) {
-                    return Err(TableError::OutOfRange {
+                    return Err(DataError::OutOfRange {
                         column,
                         value,
-                        epsilon_deg: e,
-                        gamma_deg: g,
+                        node: Node::Angles {
+                            epsilon_deg: e,
+                            gamma_deg: g,
+                        },
                         line,
                         allowed,
                     });
@@ -129,16 +133,19 @@ impl CoefficientTable {
         let [eps, gam] = crate::nodes::axes(coords());
         for (name, v) in [("epsilon_deg", &eps), ("gamma_deg", &gam)] {
             if v.len() < 2 {
-                return Err(TableError::TooFewNodes {
+                return Err(DataError::TooFewNodes {
                     axis: name,
                     count: v.len(),
+                    needed: 2,
                 });
             }
             if v[0] > 0.0 || v[v.len() - 1] < 90.0 {
-                return Err(TableError::Coverage {
+                return Err(DataError::Coverage {
                     axis: name,
                     min: v[0],
                     max: v[v.len() - 1],
+                    need_min: 0.0,
+                    need_max: 90.0,
                 });
             }
         }
@@ -146,17 +153,21 @@ impl CoefficientTable {
         let slots = crate::nodes::place(&axes, coords()).map_err(|m| match m {
             Misfit::Duplicate(r) => {
                 let (line, (e, g, _, _)) = rows.clone().nth(r).expect("row of the table");
-                TableError::Duplicate {
-                    epsilon_deg: e,
-                    gamma_deg: g,
+                DataError::Duplicate {
+                    node: Node::Angles {
+                        epsilon_deg: e,
+                        gamma_deg: g,
+                    },
                     line,
                 }
             }
             Misfit::Hole(k) => {
                 let [e, g] = crate::nodes::node(&axes, k);
-                TableError::Hole {
-                    epsilon_deg: e,
-                    gamma_deg: g,
+                DataError::Hole {
+                    node: Node::Angles {
+                        epsilon_deg: e,
+                        gamma_deg: g,
+                    },
                 }
             }
         })?;
@@ -181,14 +192,14 @@ impl CoefficientTable {
     /// (degrees), passing the plate's AR(γ) to the model.
     ///
     /// # Errors
-    /// [`TableError`] when the model's values are not a valid table (see
+    /// [`Error::Table`] when the model's values are not a valid table (see
     /// [`from_nodes`](Self::from_nodes)).
     pub fn sample<M: CoefficientModel + ?Sized>(
         model: &M,
         plate: &Plate,
         epsilon_deg: &[f64],
         gamma_deg: &[f64],
-    ) -> Result<Self, TableError> {
+    ) -> Result<Self> {
         let mut rows = Vec::with_capacity(epsilon_deg.len() * gamma_deg.len());
         for &e in epsilon_deg {
             for &g in gamma_deg {
@@ -212,7 +223,7 @@ impl CoefficientTable {
     /// Blank lines and lines starting with `#` are ignored.
     ///
     /// # Errors
-    /// [`TableError`] naming the line, node or value: a wrong header, a malformed row, a
+    /// [`Error::Table`] holding the [`DataError`] that names the line, node or value: a wrong header, a malformed row, a
     /// non-finite or impossible value (C_N outside [0, [`MAX_C_N`]], h outside [0, 0.5]), a
     /// duplicate node, a hole, too few nodes, an axis not covering [0, 90]°.
     ///
@@ -229,9 +240,13 @@ impl CoefficientTable {
     /// let c = table.coefficients(std::f64::consts::FRAC_PI_4, 0.3, 2.0);
     /// assert!((c.normal - 0.585).abs() < 1e-12); // bilinear: half-way in ε
     /// assert!(CoefficientTable::from_csv_str(&csv.replace("1.17,0\n", "-50,0\n")).is_err());
-    /// # Ok::<(), windborne::TableError>(())
+    /// # Ok::<(), windborne::Error>(())
     /// ```
-    pub fn from_csv_str(text: &str) -> Result<Self, TableError> {
+    pub fn from_csv_str(text: &str) -> Result<Self> {
+        Self::parse_csv(text).map_err(Error::Table)
+    }
+
+    fn parse_csv(text: &str) -> Result<Self, DataError> {
         let mut lines = text
             .lines()
             .enumerate()
@@ -240,14 +255,16 @@ impl CoefficientTable {
         match lines.next() {
             Some((_, l)) if l.split(',').map(str::trim).eq(CSV_HEADER.split(',')) => {}
             Some((line, l)) => {
-                return Err(TableError::Header {
+                return Err(DataError::Header {
                     line,
+                    expected: CSV_HEADER,
                     found: l.to_string(),
                 })
             }
             None => {
-                return Err(TableError::Header {
+                return Err(DataError::Header {
                     line: 1,
+                    expected: CSV_HEADER,
                     found: String::new(),
                 })
             }
@@ -256,14 +273,14 @@ impl CoefficientTable {
         for (line, l) in lines {
             let fields: Vec<&str> = l.split(',').map(str::trim).collect();
             if fields.len() != 4 {
-                return Err(TableError::Malformed {
+                return Err(DataError::Malformed {
                     line,
                     message: format!("expected 4 fields, found {}", fields.len()),
                 });
             }
             let mut v = [0.0; 4];
             for (k, f) in fields.iter().enumerate() {
-                v[k] = f.parse::<f64>().map_err(|_| TableError::Malformed {
+                v[k] = f.parse::<f64>().map_err(|_| DataError::Malformed {
                     line,
                     message: format!("field {} `{f}` is not a number", k + 1),
                 })?;
@@ -276,13 +293,15 @@ impl CoefficientTable {
     /// Reads a CSV file (see [`from_csv_str`](Self::from_csv_str)).
     ///
     /// # Errors
-    /// [`TableError::Io`] naming the path, or the errors of
+    /// [`Error::Table`] holding [`DataError::Io`] naming the path, or the errors of
     /// [`from_csv_str`](Self::from_csv_str).
-    pub fn from_csv_path(path: impl AsRef<std::path::Path>) -> Result<Self, TableError> {
+    pub fn from_csv_path(path: impl AsRef<std::path::Path>) -> Result<Self> {
         let p = path.as_ref();
-        let text = std::fs::read_to_string(p).map_err(|e| TableError::Io {
-            path: p.display().to_string(),
-            message: e.to_string(),
+        let text = std::fs::read_to_string(p).map_err(|e| {
+            Error::Table(DataError::Io {
+                path: p.display().to_string(),
+                message: e.to_string(),
+            })
         })?;
         Self::from_csv_str(&text)
     }
@@ -491,8 +510,8 @@ mod tests {
 
     #[test]
     fn malformed_inputs_are_errors() {
-        use TableError::*;
-        type Check = fn(&TableError) -> bool;
+        use DataError::*;
+        type Check = fn(&DataError) -> bool;
         let cases: Vec<(String, Check)> = vec![
             ("".into(), |e| matches!(e, Header { .. })),
             ("eps,gamma,cn,h\n0,0,0,0".into(), |e| matches!(e, Header { .. })),
@@ -541,12 +560,15 @@ mod tests {
             }),
         ];
         for (text, ok) in cases {
-            let e = CoefficientTable::from_csv_str(&text).unwrap_err();
+            let e = match CoefficientTable::from_csv_str(&text) {
+                Err(Error::Table(e)) => e,
+                other => panic!("{text:?} gave {other:?}"),
+            };
             assert!(ok(&e), "{text:?} gave {e:?}");
         }
         assert!(matches!(
             CoefficientTable::from_csv_path("/definitely/not/here.csv"),
-            Err(TableError::Io { .. })
+            Err(Error::Table(Io { .. }))
         ));
     }
 }

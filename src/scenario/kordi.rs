@@ -318,7 +318,7 @@ impl KordiField {
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` (not
     /// finite, or untabulated for the CFD field);
-    /// [`GridError::NotBuiltIn`](crate::error::GridError::NotBuiltIn) for the CFD field in a
+    /// [`DataError::NotBuiltIn`](crate::error::DataError::NotBuiltIn) for the CFD field in a
     /// build without the `cfd-data` feature.
     pub fn field(self, direction_deg: f64) -> Result<WindFieldSpec> {
         let profile = || BoundaryLayer::open_country(MEAN_ROOF_HEIGHT);
@@ -343,7 +343,7 @@ pub const CFD_DIRECTIONS_DEG: [f64; 5] = [0.0, 15.0, 30.0, 45.0, 60.0];
 ///
 /// # Errors
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg` for an
-/// untabulated direction; [`GridError::NotBuiltIn`](crate::error::GridError::NotBuiltIn) when
+/// untabulated direction; [`DataError::NotBuiltIn`](crate::error::DataError::NotBuiltIn) when
 /// the crate was built without `cfd-data`.
 pub fn kordi_cfd_field_deg(direction_deg: f64) -> Result<GriddedField> {
     kordi_placed_grid(builtin_grid(&cfd_name(direction_deg)?)?)
@@ -375,7 +375,7 @@ pub const KORDI_INTERNAL_CP: f64 = 0.18;
 /// # Errors
 /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming `direction_deg`
 /// (untabulated) or `surface_pressure.internal_cp` (not finite);
-/// [`GridError::NotBuiltIn`](crate::error::GridError::NotBuiltIn) when the crate was built
+/// [`DataError::NotBuiltIn`](crate::error::DataError::NotBuiltIn) when the crate was built
 /// without `cfd-data`.
 pub fn kordi_roof_pressure_deg(direction_deg: f64, internal_cp: f64) -> Result<SurfacePressureLoad> {
     let map = builtin_roof_map(&format!("{}_roof_cp", cfd_name(direction_deg)?))?;

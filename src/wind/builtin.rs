@@ -7,7 +7,7 @@
 //! Each grid is parsed on first use and shared afterwards (the node data behind an `Arc`).
 
 use super::{GriddedField, RoofPressureMap};
-use crate::error::{GridError, Result};
+use crate::error::{DataError, Error, Result};
 use std::sync::OnceLock;
 
 /// The built-in gridded fields, by name: the CFD field of the Kordi building for each
@@ -45,32 +45,33 @@ static ROOF_TEXT: [&str; 5] = [
 
 static GRIDS: [OnceLock<GriddedField>; 5] = [const { OnceLock::new() }; 5];
 
-fn index_of(names: &[&str], name: &str) -> Result<usize> {
+/// The index of `name` in `names`, or the error `wrap` makes of its absence.
+fn index_of(names: &[&str], name: &str, wrap: fn(DataError) -> Error) -> Result<usize> {
     names.iter().position(|&n| n == name).ok_or_else(|| {
-        GridError::NotBuiltIn {
+        DataError::NotBuiltIn {
             name: name.to_string(),
             reason: format!("the built-in names are {}", names.join(", ")),
         }
-        .into()
+        .in_error(wrap)
     })
 }
 
 #[cfg(not(feature = "cfd-data"))]
-fn not_compiled(name: &str) -> crate::error::Error {
-    GridError::NotBuiltIn {
+fn not_compiled(name: &str, wrap: fn(DataError) -> Error) -> Error {
+    DataError::NotBuiltIn {
         name: name.to_string(),
         reason: "windborne was built without its `cfd-data` feature (on by default), which holds the CFD data".into(),
     }
-    .into()
+    .in_error(wrap)
 }
 
 /// The built-in gridded field `name` (one of [`BUILTIN_GRIDS`]).
 ///
 /// # Errors
-/// [`GridError::NotBuiltIn`] for an unknown name, or when the crate was built without the
+/// [`DataError::NotBuiltIn`] for an unknown name, or when the crate was built without the
 /// `cfd-data` feature.
 pub fn builtin_grid(name: &str) -> Result<GriddedField> {
-    let i = index_of(&BUILTIN_GRIDS, name)?;
+    let i = index_of(&BUILTIN_GRIDS, name, Error::Grid)?;
     if let Some(g) = GRIDS[i].get() {
         return Ok(g.clone());
     }
@@ -80,16 +81,16 @@ pub fn builtin_grid(name: &str) -> Result<GriddedField> {
         Ok(GRIDS[i].get_or_init(|| g).clone())
     }
     #[cfg(not(feature = "cfd-data"))]
-    Err(not_compiled(name))
+    Err(not_compiled(name, Error::Grid))
 }
 
 /// The built-in roof pressure map `name` (one of [`BUILTIN_ROOF_MAPS`]).
 ///
 /// # Errors
-/// [`GridError::NotBuiltIn`] for an unknown name, or when the crate was built without the
+/// [`DataError::NotBuiltIn`] for an unknown name, or when the crate was built without the
 /// `cfd-data` feature.
 pub fn builtin_roof_map(name: &str) -> Result<RoofPressureMap> {
-    let i = index_of(&BUILTIN_ROOF_MAPS, name)?;
+    let i = index_of(&BUILTIN_ROOF_MAPS, name, Error::RoofPressure)?;
     #[cfg(feature = "cfd-data")]
     {
         RoofPressureMap::from_csv(ROOF_TEXT[i])
@@ -97,7 +98,7 @@ pub fn builtin_roof_map(name: &str) -> Result<RoofPressureMap> {
     #[cfg(not(feature = "cfd-data"))]
     {
         let _ = i;
-        Err(not_compiled(name))
+        Err(not_compiled(name, Error::RoofPressure))
     }
 }
 
@@ -124,14 +125,15 @@ mod tests {
 
     #[test]
     fn unknown_names_are_refused_with_the_known_ones() {
-        for e in [
-            builtin_grid("kordi_20").unwrap_err(),
-            builtin_roof_map("kordi_0").unwrap_err(),
-        ] {
-            match e {
-                Error::Grid(GridError::NotBuiltIn { reason, .. }) => assert!(reason.contains("kordi_15"), "{reason}"),
-                other => panic!("{other:?}"),
+        match builtin_grid("kordi_20").unwrap_err() {
+            Error::Grid(DataError::NotBuiltIn { reason, .. }) => assert!(reason.contains("kordi_15"), "{reason}"),
+            other => panic!("{other:?}"),
+        }
+        match builtin_roof_map("kordi_0").unwrap_err() {
+            Error::RoofPressure(DataError::NotBuiltIn { reason, .. }) => {
+                assert!(reason.contains("kordi_15_roof_cp"), "{reason}")
             }
+            other => panic!("{other:?}"),
         }
     }
 
@@ -139,7 +141,7 @@ mod tests {
     #[test]
     fn without_the_feature_the_data_are_named_as_missing() {
         match builtin_grid("kordi_0").unwrap_err() {
-            Error::Grid(GridError::NotBuiltIn { reason, .. }) => assert!(reason.contains("cfd-data"), "{reason}"),
+            Error::Grid(DataError::NotBuiltIn { reason, .. }) => assert!(reason.contains("cfd-data"), "{reason}"),
             other => panic!("{other:?}"),
         }
     }

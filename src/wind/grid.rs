@@ -38,7 +38,7 @@ use super::grid_data::velocity_avx;
 use super::grid_data::{avx_available, GridData};
 use super::profile::BoundaryLayer;
 use super::{smoothstep, LocalTurbulence};
-use crate::error::{finite_vec, non_negative, GridError, Result};
+use crate::error::{finite_vec, non_negative, DataError, Error, Node, Result};
 use crate::geometry::rotate_y;
 use glam::DVec3;
 use std::path::{Path, PathBuf};
@@ -149,13 +149,13 @@ impl TryFrom<GridSpec> for GriddedField {
             (Some(file), None) => GriddedField::load(&file)?,
             (None, Some(name)) => super::builtin::builtin_grid(&name)?,
             (file, builtin) => {
-                return Err(crate::error::GridError::Format {
+                return Err(crate::error::DataError::Format {
                     message: format!(
                         "a gridded field needs exactly one of `file` and `builtin` (got file {file:?}, builtin {builtin:?}); \
                          a field built in memory cannot be serialised by reference"
                     ),
                 }
-                .into())
+                .in_error(Error::Grid))
             }
         };
         grid.placed(s.placement)?.with_background(s.background)
@@ -187,7 +187,7 @@ impl GriddedField {
     /// array whose length does not match the axes; a NaN or infinite value (naming the node).
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError): too few nodes, a non-increasing or non-finite
+    /// [`DataError`](crate::error::DataError): too few nodes, a non-increasing or non-finite
     /// axis, a length mismatch, a non-finite value (naming the node), ε without k.
     pub fn new(
         x: Vec<f64>,
@@ -199,20 +199,21 @@ impl GriddedField {
     ) -> Result<Self> {
         for (name, a) in [("x", &x), ("y", &y), ("z", &z)] {
             if a.len() < 4 {
-                return Err(GridError::TooFewNodes {
+                return Err(DataError::TooFewNodes {
                     axis: name,
                     count: a.len(),
+                    needed: 4,
                 }
-                .into());
+                .in_error(Error::Grid));
             }
             for (i, &v) in a.iter().enumerate() {
                 if !v.is_finite() || (i > 0 && v <= a[i - 1]) {
-                    return Err(GridError::NonMonotone {
+                    return Err(DataError::NonMonotone {
                         axis: name,
                         index: i,
                         value: v,
                     }
-                    .into());
+                    .in_error(Error::Grid));
                 }
             }
         }
@@ -230,25 +231,25 @@ impl GriddedField {
             if found == n {
                 Ok(())
             } else {
-                Err(GridError::Size {
+                Err(DataError::Size {
                     what,
                     found,
                     expected: n,
                 })
             }
         };
-        check_len("velocity", data.velocity.len())?;
+        check_len("velocity", data.velocity.len()).map_err(Error::Grid)?;
         if let Some(k) = &data.k {
-            check_len("k", k.len())?;
+            check_len("k", k.len()).map_err(Error::Grid)?;
         }
         if let Some(e) = &data.epsilon {
-            check_len("epsilon", e.len())?;
+            check_len("epsilon", e.len()).map_err(Error::Grid)?;
             if data.k.is_none() {
-                return Err(GridError::Malformed {
+                return Err(DataError::Malformed {
                     line: 0,
                     message: "epsilon given without k".into(),
                 }
-                .into());
+                .in_error(Error::Grid));
             }
         }
         let node = |idx: usize| {
@@ -260,18 +261,22 @@ impl GriddedField {
                 Ok(())
             } else {
                 let (x, y, z) = node(idx);
-                Err(GridError::NonFinite { column, value, x, y, z })
+                Err(DataError::NonFinite {
+                    column,
+                    value,
+                    node: Node::Point { x, y, z },
+                })
             }
         };
         for (idx, v) in data.velocity.iter().enumerate() {
             for (c, name) in v[..3].iter().zip(["u", "v", "w"]) {
-                check(name, idx, *c)?;
+                check(name, idx, *c).map_err(Error::Grid)?;
             }
         }
         for (name, col) in [("k", &data.k), ("epsilon", &data.epsilon)] {
             if let Some(col) = col {
                 for (idx, &v) in col.iter().enumerate() {
-                    check(name, idx, v)?;
+                    check(name, idx, v).map_err(Error::Grid)?;
                 }
             }
         }

@@ -24,12 +24,15 @@
 //! below a CFD solution's convergence tolerance. They are what the CFD exporter writes.
 
 use super::grid::{GridSource, GriddedField};
-use crate::error::{Error, GridError, Result};
+use crate::error::{DataError, Error, Node, Result};
 use crate::nodes::{self, Misfit};
 use std::io::{Read, Write};
 use std::path::Path;
 
 const MAGIC: &[u8; 8] = b"WBGRID\0\x01";
+
+/// The CSV header a grid file must have (the optional columns in brackets).
+const CSV_HEADER: &str = "x,y,z,u,v,w[,k[,epsilon]]";
 
 /// Precision of the values in a binary grid file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,26 +45,26 @@ pub enum GridPrecision {
     Quantised,
 }
 
-fn io_err(path: &Path, e: impl std::fmt::Display) -> GridError {
-    GridError::Io {
+fn io_err(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::Grid(DataError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
-    }
+    })
 }
 
 impl GriddedField {
     /// Loads a grid file: binary (plain or gzip) when it starts with the binary or gzip magic
-    /// bytes, CSV otherwise. Errors: [`GridError`] naming the line, node or value.
+    /// bytes, CSV otherwise. Errors: [`DataError`] naming the line, node or value.
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError): I/O (naming the path), or the errors of
+    /// [`DataError`](crate::error::DataError): I/O (naming the path), or the errors of
     /// [`from_csv`](Self::from_csv) and [`from_binary`](Self::from_binary).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let bytes = std::fs::read(path).map_err(|e| io_err(path, e))?;
         Ok(Self::from_bytes(&bytes)
             .map_err(|e| match e {
-                Error::Grid(GridError::Io { message, .. }) => io_err(path, message).into(),
+                Error::Grid(DataError::Io { message, .. }) => io_err(path, message),
                 other => other,
             })?
             .with_source(GridSource::File(path.to_path_buf())))
@@ -71,7 +74,7 @@ impl GriddedField {
     /// (detected by their first bytes).
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError): a corrupt gzip stream (as `Io` with an empty
+    /// [`DataError`](crate::error::DataError): a corrupt gzip stream (as `Io` with an empty
     /// path), text that is not UTF-8, and the errors of [`from_csv`](Self::from_csv) and
     /// [`from_binary`](Self::from_binary).
     pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
@@ -87,10 +90,12 @@ impl GriddedField {
         if bytes.starts_with(&MAGIC[..6]) {
             Self::from_binary(bytes)
         } else {
-            let text = std::str::from_utf8(bytes).map_err(|e| GridError::Malformed {
-                line: 0,
-                message: format!("not UTF-8 text: {e}"),
-            })?;
+            let text = std::str::from_utf8(bytes)
+                .map_err(|e| DataError::Malformed {
+                    line: 0,
+                    message: format!("not UTF-8 text: {e}"),
+                })
+                .map_err(Error::Grid)?;
             Self::from_csv(text)
         }
     }
@@ -98,78 +103,94 @@ impl GriddedField {
     /// Parses the CSV form (see the module docs).
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError) naming the line, node or value: header, malformed
+    /// [`DataError`](crate::error::DataError) naming the line, node or value: header, malformed
     /// row, non-finite value, duplicate node, hole, axis.
     pub fn from_csv(text: &str) -> Result<Self> {
         let mut lines = text.lines().enumerate().filter(|(_, l)| {
             let t = l.trim();
             !t.is_empty() && !t.starts_with('#')
         });
-        let (hline, header) = lines.next().ok_or(GridError::Header {
-            line: 1,
-            found: String::new(),
-        })?;
+        let (hline, header) = lines
+            .next()
+            .ok_or(DataError::Header {
+                line: 1,
+                expected: CSV_HEADER,
+                found: String::new(),
+            })
+            .map_err(Error::Grid)?;
         let cols: Vec<&str> = header.split(',').map(str::trim).collect();
         let channels = match cols.as_slice() {
             ["x", "y", "z", "u", "v", "w"] => 3,
             ["x", "y", "z", "u", "v", "w", "k"] => 4,
             ["x", "y", "z", "u", "v", "w", "k", "epsilon"] => 5,
             _ => {
-                return Err(GridError::Header {
+                return Err(DataError::Header {
                     line: hline + 1,
+                    expected: CSV_HEADER,
                     found: header.to_string(),
                 }
-                .into())
+                .in_error(Error::Grid))
             }
         };
         let mut rows: Vec<(usize, [f64; 8])> = Vec::new();
         for (i, line) in lines {
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
             if fields.len() != 3 + channels {
-                return Err(GridError::Malformed {
+                return Err(DataError::Malformed {
                     line: i + 1,
                     message: format!("expected {} columns, found {}", 3 + channels, fields.len()),
                 }
-                .into());
+                .in_error(Error::Grid));
             }
             let mut v = [0.0; 8];
             for (c, f) in fields.iter().enumerate() {
-                v[c] = f.parse::<f64>().map_err(|e| GridError::Malformed {
-                    line: i + 1,
-                    message: format!("column {}: `{f}`: {e}", c + 1),
-                })?;
+                v[c] = f
+                    .parse::<f64>()
+                    .map_err(|e| DataError::Malformed {
+                        line: i + 1,
+                        message: format!("column {}: `{f}`: {e}", c + 1),
+                    })
+                    .map_err(Error::Grid)?;
             }
             for (c, name) in ["x", "y", "z"].iter().enumerate() {
                 if !v[c].is_finite() {
-                    return Err(GridError::NonFinite {
+                    return Err(DataError::NonFinite {
                         column: name,
                         value: v[c],
-                        x: v[0],
-                        y: v[1],
-                        z: v[2],
+                        node: Node::Point {
+                            x: v[0],
+                            y: v[1],
+                            z: v[2],
+                        },
                     }
-                    .into());
+                    .in_error(Error::Grid));
                 }
             }
             rows.push((i + 1, v));
         }
         let coords = || rows.iter().map(|r| [r.1[0], r.1[1], r.1[2]]);
         let axes = nodes::axes(coords());
-        let slots = nodes::place(&axes, coords()).map_err(|m| match m {
-            Misfit::Duplicate(r) => {
-                let (line, v) = rows[r];
-                GridError::Duplicate {
-                    x: v[0],
-                    y: v[1],
-                    z: v[2],
-                    line,
+        let slots = nodes::place(&axes, coords())
+            .map_err(|m| match m {
+                Misfit::Duplicate(r) => {
+                    let (line, v) = rows[r];
+                    DataError::Duplicate {
+                        node: Node::Point {
+                            x: v[0],
+                            y: v[1],
+                            z: v[2],
+                        },
+                        line,
+                    }
                 }
-            }
-            Misfit::Hole(k) => {
-                let [x, y, z] = nodes::node(&axes, k);
-                GridError::Hole { x, y, z }
-            }
-        })?;
+                Misfit::Hole(k) => {
+                    let [x, y, z] = nodes::node(&axes, k);
+                    DataError::Hole {
+                        node: Node::Point { x, y, z },
+                    }
+                }
+            })
+            .map_err(Error::Grid)?;
         let n = slots.len();
         let mut velocity = vec![[0.0; 3]; n];
         let mut k = (channels >= 4).then(|| vec![0.0; n]);
@@ -220,10 +241,10 @@ impl GriddedField {
     /// Writes the CSV form to `path`.
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError) for an I/O failure, naming the path.
+    /// [`DataError`](crate::error::DataError) for an I/O failure, naming the path.
     pub fn save_csv(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();
-        std::fs::write(path, self.to_csv()).map_err(|e| io_err(path, e).into())
+        std::fs::write(path, self.to_csv()).map_err(|e| io_err(path, e))
     }
 
     /// The binary form (see the module docs), uncompressed.
@@ -276,7 +297,7 @@ impl GriddedField {
     /// Writes the binary form to `path`, gzip-compressed when `compress`.
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError) for an I/O failure, naming the path.
+    /// [`DataError`](crate::error::DataError) for an I/O failure, naming the path.
     pub fn save_binary(&self, path: impl AsRef<Path>, precision: GridPrecision, compress: bool) -> Result<()> {
         let path = path.as_ref();
         let raw = self.to_binary(precision);
@@ -287,45 +308,46 @@ impl GriddedField {
         } else {
             raw
         };
-        std::fs::write(path, bytes).map_err(|e| io_err(path, e).into())
+        std::fs::write(path, bytes).map_err(|e| io_err(path, e))
     }
 
     /// Parses the (uncompressed) binary form.
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError): a wrong magic number or format, a truncated or
+    /// [`DataError`](crate::error::DataError): a wrong magic number or format, a truncated or
     /// oversized file, and the errors of [`new`](Self::new).
     pub fn from_binary(bytes: &[u8]) -> Result<Self> {
         if bytes.len() < 28 || &bytes[..8] != MAGIC {
-            return Err(GridError::Format {
+            return Err(DataError::Format {
                 message: "missing the `WBGRID` version-1 magic bytes".into(),
             }
-            .into());
+            .in_error(Error::Grid));
         }
         let u = |i: usize| u32::from_le_bytes(bytes[8 + 4 * i..12 + 4 * i].try_into().expect("4 bytes")) as usize;
         let (nx, ny, nz, channels, width) = (u(0), u(1), u(2), u(3), u(4));
         if !(3..=5).contains(&channels) || !matches!(width, 2 | 4 | 8) {
-            return Err(GridError::Format {
+            return Err(DataError::Format {
                 message: format!("{channels} channels of width {width}: need 3–5 channels of 2, 4 or 8 bytes"),
             }
-            .into());
+            .in_error(Error::Grid));
         }
         let n = nx
             .checked_mul(ny)
             .and_then(|v| v.checked_mul(nz))
-            .ok_or(GridError::Format {
+            .ok_or(DataError::Format {
                 message: "axis sizes overflow".into(),
-            })?;
+            })
+            .map_err(Error::Grid)?;
         let scales_end = 28 + 8 * (nx + ny + nz);
         let axes_end = scales_end + if width == 2 { 16 * channels } else { 0 };
         let expected = axes_end + width * channels * n;
         if bytes.len() != expected {
-            return Err(GridError::Size {
+            return Err(DataError::Size {
                 what: "binary file bytes",
                 found: bytes.len(),
                 expected,
             }
-            .into());
+            .in_error(Error::Grid));
         }
         let f64_at = |o: usize| f64::from_le_bytes(bytes[o..o + 8].try_into().expect("8 bytes"));
         let axis = |start: usize, len: usize| (0..len).map(|i| f64_at(28 + 8 * (start + i))).collect::<Vec<_>>();
@@ -475,16 +497,16 @@ mod tests {
         };
         assert!(matches!(
             grid(GriddedField::from_csv("x,y,z,u,v\n")),
-            GridError::Header { line: 1, .. }
+            DataError::Header { line: 1, .. }
         ));
-        assert!(matches!(grid(GriddedField::from_csv("")), GridError::Header { .. }));
+        assert!(matches!(grid(GriddedField::from_csv("")), DataError::Header { .. }));
         let g = analytic(4, smooth);
         let csv = g.to_csv();
         // a missing node (ragged grid)
         let mut lines: Vec<&str> = csv.lines().collect();
         lines.remove(10);
         match grid(GriddedField::from_csv(&lines.join("\n"))) {
-            GridError::Hole { .. } => {}
+            DataError::Hole { .. } => {}
             other => panic!("{other:?}"),
         }
         // a duplicate
@@ -493,7 +515,7 @@ mod tests {
         lines[9] = dup;
         assert!(matches!(
             grid(GriddedField::from_csv(&lines.join("\n"))),
-            GridError::Duplicate { line: 10, .. }
+            DataError::Duplicate { line: 10, .. }
         ));
         // NaN cell, naming the node
         let mut lines: Vec<String> = csv.lines().map(String::from).collect();
@@ -502,30 +524,30 @@ mod tests {
         lines[3] = bad;
         assert!(matches!(
             grid(GriddedField::from_csv(&lines.join("\n"))),
-            GridError::NonFinite { column: "u", .. }
+            DataError::NonFinite { column: "u", .. }
         ));
         // a wrong column count and a non-number
         assert!(matches!(
             grid(GriddedField::from_csv("x,y,z,u,v,w\n1,2,3,4,5\n")),
-            GridError::Malformed { line: 2, .. }
+            DataError::Malformed { line: 2, .. }
         ));
         assert!(matches!(
             grid(GriddedField::from_csv("x,y,z,u,v,w\n1,2,3,4,5,abc\n")),
-            GridError::Malformed { line: 2, .. }
+            DataError::Malformed { line: 2, .. }
         ));
         // binary: bad magic, truncated
         assert!(matches!(
             grid(GriddedField::from_binary(b"nonsense-bytes-here-more-than-28")),
-            GridError::Format { .. }
+            DataError::Format { .. }
         ));
         let b = g.to_binary(GridPrecision::F64);
         assert!(matches!(
             grid(GriddedField::from_binary(&b[..b.len() - 8])),
-            GridError::Size { .. }
+            DataError::Size { .. }
         ));
         assert!(matches!(
             grid(GriddedField::load("/nonexistent/windborne/grid.csv")),
-            GridError::Io { .. }
+            DataError::Io { .. }
         ));
     }
 }

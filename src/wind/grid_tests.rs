@@ -1,7 +1,7 @@
 //! Gridded fields against analytic fields: interpolation error and order, placement, blend,
 //! turbulence, errors.
 use super::*;
-use crate::error::Error;
+use crate::error::{Error, Node};
 use approx::assert_relative_eq;
 
 /// An analytic field sampled on a non-uniform grid of about `n` nodes per axis.
@@ -138,11 +138,15 @@ fn bad_grids_are_typed_errors() {
             None,
             None
         )),
-        GridError::TooFewNodes { axis: "x", count: 3 }
+        DataError::TooFewNodes {
+            axis: "x",
+            count: 3,
+            needed: 4
+        }
     ));
     assert!(matches!(
         err(GriddedField::new(ax(), vec![0.0, 2.0, 1.0, 3.0], ax(), v(), None, None)),
-        GridError::NonMonotone {
+        DataError::NonMonotone {
             axis: "y",
             index: 2,
             ..
@@ -157,7 +161,7 @@ fn bad_grids_are_typed_errors() {
             None,
             None
         )),
-        GridError::Size {
+        DataError::Size {
             what: "velocity",
             found: 63,
             expected: 64
@@ -166,14 +170,16 @@ fn bad_grids_are_typed_errors() {
     let mut bad = v();
     bad[17] = [1.0, f64::NAN, 0.0];
     match err(GriddedField::new(ax(), ax(), ax(), bad, None, None)) {
-        GridError::NonFinite {
-            column: "v", x, y, z, ..
+        DataError::NonFinite {
+            column: "v",
+            node: Node::Point { x, y, z },
+            ..
         } => assert_eq!((x, y, z), (1.0, 0.0, 1.0)),
         other => panic!("{other:?}"),
     }
     assert!(matches!(
         err(GriddedField::new(ax(), ax(), ax(), v(), None, Some(vec![0.0; 64]))),
-        GridError::Malformed { .. }
+        DataError::Malformed { .. }
     ));
     let g = GriddedField::new(ax(), ax(), ax(), v(), None, None).unwrap();
     assert!(matches!(

@@ -153,7 +153,7 @@ pub trait WindField: std::fmt::Debug + Send + Sync {
     ///
     /// # Errors
     /// An implementation returns [`Error::InvalidParameter`](crate::Error::InvalidParameter)
-    /// (or a [`GridError`](crate::error::GridError)) naming its bad parameter; the default
+    /// (or a [`DataError`](crate::error::DataError)) naming its bad parameter; the default
     /// accepts everything.
     fn validate(&self) -> Result<()> {
         Ok(())

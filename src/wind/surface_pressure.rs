@@ -32,7 +32,7 @@
 
 use super::smoothstep;
 use crate::dynamics::ExternalLoad;
-use crate::error::{finite, positive, Error, GridError, Result};
+use crate::error::{finite, positive, DataError, Error, Node, Result};
 use crate::nodes::Misfit;
 use crate::plate::Plate;
 use crate::targets::Building;
@@ -97,12 +97,12 @@ fn check_axis(name: &'static str, axis: &[f64]) -> Result<()> {
     }
     for (i, &v) in axis.iter().enumerate() {
         if !v.is_finite() || (i > 0 && v <= axis[i - 1]) {
-            return Err(GridError::NonMonotone {
+            return Err(DataError::NonMonotone {
                 axis: name,
                 index: i,
                 value: v,
             }
-            .into());
+            .in_error(Error::RoofPressure));
         }
     }
     Ok(())
@@ -124,7 +124,7 @@ impl RoofPressureMap {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) (too few nodes,
-    /// `roof_pressure.cp` of the wrong length) or [`GridError`](crate::error::GridError) (a
+    /// `roof_pressure.cp` of the wrong length) or [`DataError`](crate::error::DataError) (a
     /// non-increasing axis, a non-finite value naming the node).
     pub fn new(u: Vec<f64>, w: Vec<f64>, cp: Vec<f64>) -> Result<Self> {
         check_axis("u", &u)?;
@@ -137,36 +137,44 @@ impl RoofPressureMap {
             });
         }
         if let Some(k) = cp.iter().position(|c| !c.is_finite()) {
-            return Err(GridError::NonFinite {
+            return Err(DataError::NonFinite {
                 column: "cp",
                 value: cp[k],
-                x: u[k / w.len()],
-                y: 0.0,
-                z: w[k % w.len()],
+                node: Node::Roof {
+                    u: u[k / w.len()],
+                    w: w[k % w.len()],
+                },
             }
-            .into());
+            .in_error(Error::RoofPressure));
         }
         Ok(Self { u, w, cp })
     }
 
     /// Parses CSV text: `#` comment lines, the header `u,w,cp`, then one row per node in any
-    /// order, every (u, w) combination exactly once. Errors: [`GridError`] naming the line or
-    /// the node (reported as (u, 0, w)).
+    /// order, every (u, w) combination exactly once. Errors: [`DataError`] naming the line or
+    /// the node ([`Node::Roof`](crate::error::Node::Roof)).
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError) naming the line or the node (as (u, 0, w)):
+    /// [`DataError`](crate::error::DataError) naming the line or the node:
     /// header, malformed row, duplicate, hole; and those of [`new`](Self::new).
     pub fn from_csv(text: &str) -> Result<Self> {
         let mut rows = text.lines().enumerate().filter(|(_, l)| {
             let t = l.trim();
             !t.is_empty() && !t.starts_with('#')
         });
-        let malformed = |line: usize, message: String| -> Error { GridError::Malformed { line, message }.into() };
-        let (hl, header) = rows
-            .next()
-            .ok_or_else(|| malformed(1, "empty file: expected header `u,w,cp`".into()))?;
+        let malformed = |line: usize, message: String| -> Error {
+            DataError::Malformed { line, message }.in_error(Error::RoofPressure)
+        };
+        let bad_header = |line: usize, found: &str| -> Error {
+            Error::RoofPressure(DataError::Header {
+                line,
+                expected: "u,w,cp",
+                found: found.to_string(),
+            })
+        };
+        let (hl, header) = rows.next().ok_or_else(|| bad_header(1, ""))?;
         if header.split(',').map(str::trim).collect::<Vec<_>>() != ["u", "w", "cp"] {
-            return Err(malformed(hl + 1, format!("expected header `u,w,cp`, found `{header}`")));
+            return Err(bad_header(hl + 1, header));
         }
         let mut nodes: Vec<(f64, f64, f64, usize)> = Vec::new();
         for (i, line) in rows {
@@ -190,12 +198,19 @@ impl RoofPressureMap {
         let slots = crate::nodes::place(&axes, coords()).map_err(|m| -> Error {
             match m {
                 Misfit::Duplicate(r) => {
-                    let (x, z, _, line) = nodes[r];
-                    GridError::Duplicate { x, y: 0.0, z, line }.into()
+                    let (u, w, _, line) = nodes[r];
+                    DataError::Duplicate {
+                        node: Node::Roof { u, w },
+                        line,
+                    }
+                    .in_error(Error::RoofPressure)
                 }
                 Misfit::Hole(k) => {
-                    let [x, z] = crate::nodes::node(&axes, k);
-                    GridError::Hole { x, y: 0.0, z }.into()
+                    let [u, w] = crate::nodes::node(&axes, k);
+                    DataError::Hole {
+                        node: Node::Roof { u, w },
+                    }
+                    .in_error(Error::RoofPressure)
                 }
             }
         })?;
@@ -211,14 +226,16 @@ impl RoofPressureMap {
     /// the parse errors.
     ///
     /// # Errors
-    /// [`GridError`](crate::error::GridError) for an I/O failure (naming the path), and those
+    /// [`DataError`](crate::error::DataError) for an I/O failure (naming the path), and those
     /// of [`from_csv`](Self::from_csv).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| GridError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| DataError::Io {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })
+            .map_err(Error::RoofPressure)?;
         Self::from_csv(&text)
     }
 
@@ -437,9 +454,21 @@ mod tests {
         let m = RoofPressureMap::from_csv("# c\nu,w,cp\n1,0,3\n0,0,1\n0,2,2\n1,2,5\n").unwrap();
         assert_eq!(m.values(), &[1.0, 2.0, 3.0, 5.0]);
         let err = |t: &str| RoofPressureMap::from_csv(t).unwrap_err().to_string();
-        assert!(err("x,y\n").contains("header"), "{}", err("x,y\n"));
+        assert!(matches!(
+            RoofPressureMap::from_csv("x,y\n"),
+            Err(Error::RoofPressure(DataError::Header {
+                line: 1,
+                expected: "u,w,cp",
+                ..
+            }))
+        ));
+        assert!(
+            err("").starts_with("roof pressure map: line 1: expected header `u,w,cp`, found ``"),
+            "{}",
+            err("")
+        );
         assert!(err("u,w,cp\n0,0,1\n0,0,2\n1,0,1\n1,0,1\n").contains("duplicate"));
-        assert!(err("u,w,cp\n0,0,1\n1,0,1\n0,1,1\n").contains("missing node (1, 0, 1)"));
+        assert!(err("u,w,cp\n0,0,1\n1,0,1\n0,1,1\n").contains("missing node (u, w) = (1, 1) m"));
         assert!(err("u,w,cp\n0,0,nan\n1,0,1\n0,1,1\n1,1,1\n").contains("non-finite `cp`"));
         assert!(err("u,w,cp\n0,0,x\n").contains("line 2"));
         assert!(err("u,w,cp\n0,0,1\n0,1,1\n").contains("at least 2 nodes"));
