@@ -43,7 +43,7 @@ use crate::lanes::{Avx2, F4};
 use crate::lanes::{Pack, F2};
 use crate::rng::flight_rng;
 use crate::scenario::Scenario;
-use crate::simulation::{with_mean_kind, MeanWindOf, Simulation};
+use crate::simulation::{with_mean_kind, Halt, MeanWindOf, Simulation};
 use crate::wind::MeanWind;
 use crate::wind_speed::{WindSpeedSampler, WindSpeedSpec};
 use std::ops::Range;
@@ -283,11 +283,11 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                     }
                 }
             }
-            let results: [Option<Result<bool>>; N] = if N > 1 && lanes.iter().all(Option::is_some) {
+            let results: [Option<std::result::Result<bool, Halt>>; N] = if N > 1 && lanes.iter().all(Option::is_some) {
                 Simulation::advance_lanes::<L, N, M>(sims.each_mut()).map(Some)
             } else if let Some(j) = lanes.iter().position(Option::is_some) {
                 // one lane, or fewer flights left than lanes: one at a time
-                std::array::from_fn(|k| (k == j).then(|| sims[j].run_to_contact().map(|_| true)))
+                std::array::from_fn(|k| (k == j).then(|| sims[j].run_halting().map(|_| true)))
             } else {
                 break;
             };
@@ -300,7 +300,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                 let (i, v_h) = lanes[j].take().expect("an active lane");
                 let flown = match flown {
                     Ok(c) => Ok((v_h, c)),
-                    Err(e) => Err((FailureKind::of(&e).ok_or(e)?, v_h)),
+                    Err(h) => Err((FailureKind::of_halt(h).ok_or_else(|| Error::from(h))?, v_h)),
                 };
                 slots[(i - start) as usize] = Some(make(&sims[j], i, flown));
             }

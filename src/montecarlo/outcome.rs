@@ -1,6 +1,7 @@
 //! Per-flight results of a Monte Carlo run.
 
 use crate::impact::{KineticEnergy, PlaneCrossing, Surface};
+use crate::simulation::Halt;
 use crate::targets::{FacadePass, TargetPass};
 use glam::DVec3;
 
@@ -33,6 +34,16 @@ impl FailureKind {
             crate::error::Error::NonFinite { .. } => Some(FailureKind::NonFinite),
             crate::error::Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
             _ => None,
+        }
+    }
+
+    /// [`of`](Self::of) for the engine's stop reason, without building an `Error`.
+    #[inline]
+    pub(crate) fn of_halt(halt: Halt) -> Option<FailureKind> {
+        match halt {
+            Halt::TimeLimit { .. } => Some(FailureKind::TimeLimit),
+            Halt::NonFinite { .. } => Some(FailureKind::NonFinite),
+            Halt::FlightOver { .. } => None,
         }
     }
 }

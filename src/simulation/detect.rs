@@ -4,9 +4,9 @@
 //! `Simulation::step_end` finds the earliest terminal contact on the step's Hermite segment,
 //! then lets every recorder record up to it.
 
+use super::halt::Halt;
 use super::Simulation;
 use crate::aero::CoefficientModel;
-use crate::error::{Error, Result};
 use crate::gust::GustModel;
 use crate::impact::PlaneCrossing;
 use crate::impact::{Contact, Surface};
@@ -276,9 +276,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// Takes the step from `t` to the RK4 result `next`: locates events inside it and
     /// returns true when the flight ended there.
     #[inline]
-    pub(super) fn step_end(&mut self, t: f64, next: RigidState) -> Result<bool> {
+    pub(super) fn step_end(&mut self, t: f64, next: RigidState) -> std::result::Result<bool, Halt> {
         if !next.is_finite() {
-            return Err(Error::NonFinite { time: t });
+            return Err(Halt::NonFinite { time: t });
         }
         let seg = HermiteSegment::between(&self.state, &next, self.integration.time_step);
         // the terminal events: the earliest contact ends the flight (ground first, so that a

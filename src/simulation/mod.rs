@@ -57,10 +57,12 @@ pub fn max_time_step(plate: &Plate, environment: &Environment, mean_speed: f64) 
 
 mod builder;
 mod detect;
+mod halt;
 mod stage;
 
 pub use builder::SimulationBuilder;
 use detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
+pub(crate) use halt::Halt;
 use stage::stage_wind;
 pub(crate) use stage::{with_mean_kind, FieldMean, LoadedMean, MeanWindOf, UniformMean};
 
@@ -376,12 +378,17 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// # Errors
     /// Those of [`step`](Self::step).
     pub fn run_to_contact(&mut self) -> Result<Contact> {
+        Ok(self.run_halting()?)
+    }
+
+    /// [`run_to_contact`](Self::run_to_contact) with the engine's small stop reason.
+    pub(crate) fn run_halting(&mut self) -> std::result::Result<Contact, Halt> {
         // one loop per kind of field, each its own function (see `advance`)
         with_mean_kind!(self.pressure.is_some(), self.field, M => self.run_with::<M>())
     }
 
     #[inline]
-    fn run_with<M: MeanWindOf>(&mut self) -> Result<Contact> {
+    fn run_with<M: MeanWindOf>(&mut self) -> std::result::Result<Contact, Halt> {
         while !self.advance_in::<M>()? {}
         Ok(self.contact.expect("advance returned true"))
     }
@@ -400,7 +407,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// One step; returns true when the flight ended inside it.
     #[inline]
-    fn advance(&mut self) -> Result<bool> {
+    fn advance(&mut self) -> std::result::Result<bool, Halt> {
         // the uniform field is a monomorphised path of its own: it never needs the stage
         // position, and the paper's flights keep their speed
         with_mean_kind!(self.pressure.is_some(), self.field, M => self.advance_in::<M>())
@@ -408,7 +415,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// [`advance`](Self::advance) with the normalised mean wind of `M`.
     #[inline(always)]
-    fn advance_in<M: MeanWindOf>(&mut self) -> Result<bool> {
+    fn advance_in<M: MeanWindOf>(&mut self) -> std::result::Result<bool, Halt> {
         if M::LOADED {
             return self.advance_loaded::<M>();
         }
@@ -435,7 +442,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// [`advance_in`](Self::advance_in) with the surface-pressure load at every stage.
     #[inline(never)]
-    fn advance_loaded<M: MeanWindOf>(&mut self) -> Result<bool> {
+    fn advance_loaded<M: MeanWindOf>(&mut self) -> std::result::Result<bool, Halt> {
         let t = self.step_start()?;
         let n = self.step_index;
         let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
@@ -475,7 +482,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     #[inline(always)]
     pub(crate) fn advance_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
         mut sims: [&mut Self; N],
-    ) -> [Result<bool>; N] {
+    ) -> [std::result::Result<bool, Halt>; N] {
         if M::LOADED {
             // the load needs each stage's attitude: these flights step one at a time
             return std::array::from_fn(|k| sims[k].advance_in::<M>());
@@ -522,13 +529,13 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
 
     /// The checks before a step; returns the step's start time.
     #[inline]
-    fn step_start(&self) -> Result<f64> {
+    fn step_start(&self) -> std::result::Result<f64, Halt> {
         if let Some(c) = &self.contact {
-            return Err(Error::FlightOver { time: c.time });
+            return Err(Halt::FlightOver { time: c.time });
         }
         let t = self.step_index as f64 * self.integration.time_step;
         if t >= self.integration.time_limit {
-            return Err(Error::TimeLimit {
+            return Err(Halt::TimeLimit {
                 t_max: self.integration.time_limit,
             });
         }
