@@ -173,6 +173,25 @@ impl MonteCarloRun {
     }
 }
 
+/// Why a Monte Carlo flight does not fly: its own failure before the first step (with its
+/// sampled V_H), or an error that is not a property of the flight ([`FailureKind::of`] has no
+/// kind for it), which ends the run. Boxed, the error keeps this small on the lane loop's
+/// path (the error is rare; a flight's failure is not).
+enum Unflown {
+    Failed(FailureKind, f64),
+    Fatal(Box<Error>),
+}
+
+impl Unflown {
+    #[cold]
+    fn of(e: Error, v_h: f64) -> Unflown {
+        match FailureKind::of(&e) {
+            Some(kind) => Unflown::Failed(kind, v_h),
+            None => Unflown::Fatal(Box::new(e)),
+        }
+    }
+}
+
 /// Something that can be added to a chunk summary.
 trait Summarised {
     fn push_to(&self, c: &mut ChunkSummary);
@@ -225,21 +244,14 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
         self.scenario.prototype(&self.coefficients)
     }
 
-    /// Draws V_H for flight `index` and starts the flight on `sim`; an error is a flight
-    /// that failed before its first step (with the sampled V_H).
+    /// Draws V_H for flight `index` and starts the flight on `sim`; returns the sampled V_H,
+    /// or why the flight does not fly ([`Unflown`]).
     #[inline]
-    ///
-    /// The outer error is one that is not a property of the flight ([`FailureKind::of`] has no
-    /// kind for it): it ends the run.
-    fn begin(
-        &self,
-        sim: &mut Simulation<G, &C>,
-        index: u64,
-    ) -> std::result::Result<f64, std::result::Result<(FailureKind, f64), Error>> {
+    fn begin(&self, sim: &mut Simulation<G, &C>, index: u64) -> std::result::Result<f64, Unflown> {
         let mut rng = flight_rng(self.seed, index);
         let v_h = self.wind_speed.sample_speed(&mut rng);
         if !(v_h.is_finite() && v_h > 0.0) {
-            return Err(Ok((FailureKind::InvalidWindSpeed, v_h)));
+            return Err(Unflown::Failed(FailureKind::InvalidWindSpeed, v_h));
         }
         let wind = MeanWind {
             wind_speed: v_h,
@@ -247,7 +259,7 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
         };
         match sim.restart(self.scenario.initial_state, wind, rng) {
             Ok(()) => Ok(v_h),
-            Err(e) => Err(FailureKind::of(&e).map(|k| (k, v_h)).ok_or(e)),
+            Err(e) => Err(Unflown::of(e, v_h)),
         }
     }
 
@@ -278,8 +290,10 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                     next += 1;
                     match self.begin(sim, i) {
                         Ok(v_h) => *lane = Some((i, v_h)),
-                        Err(Ok(failed)) => slots[(i - start) as usize] = Some(make(sim, i, Err(failed))),
-                        Err(Err(e)) => return Err(e),
+                        Err(Unflown::Failed(kind, v_h)) => {
+                            slots[(i - start) as usize] = Some(make(sim, i, Err((kind, v_h))))
+                        }
+                        Err(Unflown::Fatal(e)) => return Err(*e),
                     }
                 }
             }
@@ -547,5 +561,34 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             failures,
             summary,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flights_own_failure_is_kept_and_any_other_error_ends_the_run() {
+        let too_large = Error::TimeStepTooLarge {
+            time_step: 0.1,
+            limit: 0.05,
+            speed: 80.0,
+        };
+        assert!(matches!(
+            Unflown::of(too_large, 80.0),
+            Unflown::Failed(FailureKind::TimeStepTooLarge, v) if v == 80.0
+        ));
+        let bad = Error::InvalidParameter {
+            name: "initial_state.position",
+            value: 0.0,
+            reason: "starts inside a custom terminal target",
+        };
+        match Unflown::of(bad.clone(), 30.0) {
+            Unflown::Fatal(e) => assert_eq!(*e, bad),
+            Unflown::Failed(k, _) => panic!("{k:?}"),
+        }
+        // the lane loop's path stays small: a kind and a speed, or a pointer
+        assert!(std::mem::size_of::<Unflown>() <= 16);
     }
 }
