@@ -1,6 +1,6 @@
 //! [`SimulationBuilder`]: the inputs of one flight, validated by `build`.
 
-use super::detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
+use super::target_set::target_sets;
 use super::Simulation;
 use crate::aero::AeroOptions;
 use crate::aero::{AnalyticPlate, CoefficientModel};
@@ -312,13 +312,7 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             flight_wind_ratio: sc.flight_wind_ratio()?,
         };
         let initial = sc.initial_state;
-        let (mut terminals, mut recorders) = (Vec::new(), Vec::new());
-        for (k, t) in sc.targets.custom.into_iter().enumerate() {
-            match t {
-                CustomTarget::Terminal(t) => terminals.push((k, t)),
-                CustomTarget::Recorder(r) => recorders.push((k, r)),
-            }
-        }
+        let (terminals, recorders) = target_sets(sc.targets);
         let mut sim = Simulation {
             model: FlightModel::new(sc.plate, sc.environment, sc.aero, coefficients),
             gust: sc.gust,
@@ -327,23 +321,11 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
             pressure: sc.wind.surface_pressure.map(Arc::new),
             rng,
             integration: sc.integration,
-            ground: Ground {
-                height: sc.targets.ground_height,
-            },
-            planes: Planes::new(sc.targets.planes),
-            buildings: sc.targets.buildings,
-            roof_contact: sc.targets.roof_contact,
-            facades: FacadeLog::new(sc.targets.facades),
-            terminals: CustomTerminals {
-                index: terminals.iter().map(|(k, _)| *k).collect(),
-                targets: terminals.into_iter().map(|(_, t)| t).collect(),
-            },
-            recorders: CustomRecorders::new(recorders),
+            terminals,
+            recorders,
             state: initial,
             step_index: 0,
             contact: None,
-            roof_touches: 0,
-            target_touches: 0,
         };
         sim.restart_with(initial, wind, None)?;
         Ok(sim)

@@ -12,7 +12,7 @@ use crate::rng::FlightRng;
 use crate::scenario::IntegrationParameters;
 use crate::state::RigidState;
 use crate::stepper::{rk4_step, rk4_step_lanes, rk4_step_loaded};
-use crate::targets::{check_outside, Building, Facade, FacadePass, RoofContact, TargetPass};
+use crate::targets::{Building, Facade, FacadePass, RoofContact, TargetPass};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
 use std::sync::Arc;
@@ -59,12 +59,13 @@ mod builder;
 mod detect;
 mod halt;
 mod stage;
+mod target_set;
 
 pub use builder::SimulationBuilder;
-use detect::{CustomRecorders, CustomTerminals, FacadeLog, Ground, Planes};
 pub(crate) use halt::Halt;
 use stage::stage_wind;
 pub(crate) use stage::{with_mean_kind, FieldMean, LoadedMean, MeanWindOf, UniformMean};
+use target_set::{RecorderSet, TerminalSet};
 
 /// What one call to [`Simulation::step`] did.
 #[derive(Debug, Clone, PartialEq)]
@@ -120,20 +121,11 @@ pub struct Simulation<G = NoGust, C = AnalyticPlate> {
     pressure: Option<Arc<SurfacePressureLoad>>,
     rng: FlightRng,
     integration: IntegrationParameters,
-    ground: Ground,
-    planes: Planes,
-    buildings: Vec<Building>,
-    roof_contact: Option<RoofContact>,
-    facades: FacadeLog,
-    terminals: CustomTerminals,
-    recorders: CustomRecorders,
+    terminals: TerminalSet,
+    recorders: RecorderSet,
     state: RigidState,
     step_index: u64,
     contact: Option<Contact>,
-    /// Roof contacts resolved by `roof_contact` so far in this flight.
-    roof_touches: u32,
-    /// Custom-terminal contacts that the target continued so far in this flight.
-    target_touches: u32,
 }
 
 impl Simulation {
@@ -188,42 +180,42 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     }
     /// The recording planes x = X_k, m.
     pub fn planes(&self) -> &[f64] {
-        &self.planes.x
+        &self.recorders.planes.x
     }
     /// First crossing of each recording plane so far (`None`: not crossed yet).
     pub fn crossings(&self) -> &[Option<PlaneCrossing>] {
-        &self.planes.first
+        &self.recorders.planes.first
     }
     /// The building targets.
     pub fn buildings(&self) -> &[Building] {
-        &self.buildings
+        &self.terminals.buildings
     }
     /// The roof contact model, if any ([`RoofContact`]).
     pub fn roof_contact(&self) -> Option<&RoofContact> {
-        self.roof_contact.as_ref()
+        self.terminals.roof_contact.as_ref()
     }
     /// How many times this flight has touched a roof and gone on (bounced or slid) under the
     /// roof contact model; 0 without one.
     pub fn roof_touches(&self) -> u32 {
-        self.roof_touches
+        self.terminals.roof_touches
     }
     /// How many times this flight has touched a custom terminal target that continued it
     /// ([`Terminal::respond`](crate::targets::Terminal::respond)); 0 without one.
     pub fn target_touches(&self) -> u32 {
-        self.target_touches
+        self.terminals.target_touches
     }
     /// The facades.
     pub fn facades(&self) -> &[Facade] {
-        &self.facades.facades
+        &self.recorders.facades.facades
     }
     /// Facade passes so far, in time order.
     pub fn facade_passes(&self) -> &[FacadePass] {
-        &self.facades.passes
+        &self.recorders.facades.passes
     }
     /// Passes through the custom [`Recorder`](crate::targets::Recorder) targets so far, in
     /// the order recorded: by step, then by target, then by time.
     pub fn target_passes(&self) -> &[TargetPass] {
-        &self.recorders.passes
+        &self.recorders.custom.passes
     }
     /// The contact, once the flight has ended.
     pub fn contact(&self) -> Option<&Contact> {
@@ -263,22 +255,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                 reason: "quaternion must have a non-zero norm",
             });
         }
-        if initial.position.y <= self.ground.height {
-            return Err(Error::StartBelowGround {
-                y: initial.position.y,
-                ground: self.ground.height,
-            });
-        }
-        check_outside(&self.buildings, initial.position)?;
-        for (index, t) in self.terminals.index.iter().zip(&self.terminals.targets) {
-            if t.contains(initial.position) {
-                return Err(Error::InvalidParameter {
-                    name: "initial_state.position",
-                    value: *index as f64,
-                    reason: "starts inside a custom terminal target (value: its index in targets.custom)",
-                });
-            }
-        }
+        self.terminals.check_start(initial.position)?;
         let spin = initial.angular_velocity.length();
         if spin * self.integration.time_step > MAX_TURN_PER_STEP {
             return Err(Error::InvalidParameter {
@@ -305,10 +282,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         };
         self.step_index = 0;
         self.contact = None;
-        self.roof_touches = 0;
-        self.target_touches = 0;
-        self.planes.reset();
-        self.facades.reset();
+        self.terminals.reset();
         self.recorders.reset();
         self.gust.reset(&mut self.rng);
         Ok(())
@@ -399,9 +373,9 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             self.model.plate(),
             contact,
             self.crossings().iter().flatten().copied().collect(),
-            self.facades.passes.clone(),
+            self.recorders.facades.passes.clone(),
         );
-        impact.target_passes = self.recorders.passes.clone();
+        impact.target_passes = self.recorders.custom.passes.clone();
         impact
     }
 
