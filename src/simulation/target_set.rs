@@ -107,7 +107,11 @@ impl TerminalSet {
     /// The earliest contact on `seg`, as (τ, target). The ground is asked first, then the
     /// buildings, then the custom terminals, and a later one replaces a contact only when
     /// strictly earlier: at equal τ the ground wins, then the lower index.
-    #[inline]
+    ///
+    /// (The sets' doors are `inline(always)`: `step_end` is generic and compiled in the
+    /// caller's crate, where a plain `#[inline]` left this a call per step, +1.2 % of a single
+    /// flight's instructions; `benches/instructions.sh`.)
+    #[inline(always)]
     pub(crate) fn earliest(&self, seg: &HermiteSegment) -> Option<(f64, Hit)> {
         let mut hit: Option<(f64, Hit)> = None;
         earliest(std::slice::from_ref(&self.ground), seg, |_| Hit::Ground, &mut hit);
@@ -121,7 +125,7 @@ impl TerminalSet {
     /// to the free RK4 result `next` (the touch counted); `None` when the touch ends the
     /// flight. A roof goes on under the roof contact model, a custom terminal when its
     /// [`Terminal::respond`] continues (both out of line: the common step has no touch).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn going_on(
         &mut self,
         hit: Hit,
@@ -243,7 +247,7 @@ impl TerminalSet {
 impl RecorderSet {
     /// Lets every recorder record its passes on `seg`, the step from time `t` (s), at
     /// τ ≤ `limit` (the contact's τ when the flight ends in this step, else ∞).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn record(&mut self, seg: &HermiteSegment, t: f64, limit: f64) {
         self.planes.record(seg, t, limit);
         self.facades.record(seg, t, limit);
