@@ -29,6 +29,7 @@ pub use builder::{Lanes, MonteCarloBuilder};
 use fold::Fold;
 pub use key::RunKey;
 
+use outcome::Unflown;
 pub use outcome::{FailureKind, FlightFailure, FlightOutcome};
 pub(crate) use summary::check_keys;
 use summary::SummaryRecord;
@@ -169,25 +170,6 @@ impl MonteCarloRun {
             f64::NAN
         } else {
             crate::stats::quantile_sorted(&v, p)
-        }
-    }
-}
-
-/// Why a Monte Carlo flight does not fly: its own failure before the first step (with its
-/// sampled V_H), or an error that is not a property of the flight ([`FailureKind::of`] has no
-/// kind for it), which ends the run. Boxed, the error keeps this small on the lane loop's
-/// path (the error is rare; a flight's failure is not).
-enum Unflown {
-    Failed(FailureKind, f64),
-    Fatal(Box<Error>),
-}
-
-impl Unflown {
-    #[cold]
-    fn of(e: Error, v_h: f64) -> Unflown {
-        match FailureKind::of(&e) {
-            Some(kind) => Unflown::Failed(kind, v_h),
-            None => Unflown::Fatal(Box::new(e)),
         }
     }
 }
@@ -561,34 +543,5 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
             failures,
             summary,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_flights_own_failure_is_kept_and_any_other_error_ends_the_run() {
-        let too_large = Error::TimeStepTooLarge {
-            time_step: 0.1,
-            limit: 0.05,
-            speed: 80.0,
-        };
-        assert!(matches!(
-            Unflown::of(too_large, 80.0),
-            Unflown::Failed(FailureKind::TimeStepTooLarge, v) if v == 80.0
-        ));
-        let bad = Error::InvalidParameter {
-            name: "initial_state.position",
-            value: 0.0,
-            reason: "starts inside a custom terminal target",
-        };
-        match Unflown::of(bad.clone(), 30.0) {
-            Unflown::Fatal(e) => assert_eq!(*e, bad),
-            Unflown::Failed(k, _) => panic!("{k:?}"),
-        }
-        // the lane loop's path stays small: a kind and a speed, or a pointer
-        assert!(std::mem::size_of::<Unflown>() <= 16);
     }
 }

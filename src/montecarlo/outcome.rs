@@ -1,5 +1,6 @@
 //! Per-flight results of a Monte Carlo run.
 
+use crate::error::Error;
 use crate::impact::{KineticEnergy, PlaneCrossing, Surface};
 use crate::simulation::Halt;
 use crate::targets::{FacadePass, TargetPass};
@@ -18,21 +19,21 @@ pub enum FailureKind {
     /// The sampled V_H was not finite and > 0.
     InvalidWindSpeed,
     /// The time step exceeds the stable limit for the flight's wind
-    /// ([`Error::TimeStepTooLarge`](crate::error::Error::TimeStepTooLarge)).
+    /// ([`Error::TimeStepTooLarge`](Error::TimeStepTooLarge)).
     TimeStepTooLarge,
 }
 
 impl FailureKind {
     /// The kind of a flight's failure for the errors that are properties of the flight (its
-    /// sampled wind or its trajectory): [`Error::TimeLimit`](crate::error::Error::TimeLimit),
-    /// [`Error::NonFinite`](crate::error::Error::NonFinite) and
-    /// [`Error::TimeStepTooLarge`](crate::error::Error::TimeStepTooLarge). `None` for every other
+    /// sampled wind or its trajectory): [`Error::TimeLimit`](Error::TimeLimit),
+    /// [`Error::NonFinite`](Error::NonFinite) and
+    /// [`Error::TimeStepTooLarge`](Error::TimeStepTooLarge). `None` for every other
     /// error: the Monte Carlo engine returns those as they are and ends the run.
     pub fn of(error: &crate::error::Error) -> Option<FailureKind> {
         match error {
-            crate::error::Error::TimeLimit { .. } => Some(FailureKind::TimeLimit),
-            crate::error::Error::NonFinite { .. } => Some(FailureKind::NonFinite),
-            crate::error::Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
+            Error::TimeLimit { .. } => Some(FailureKind::TimeLimit),
+            Error::NonFinite { .. } => Some(FailureKind::NonFinite),
+            Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
             _ => None,
         }
     }
@@ -104,4 +105,52 @@ pub struct FlightOutcome {
     /// ([`Simulation::target_passes`](crate::simulation::Simulation::target_passes)).
     #[cfg_attr(feature = "serde", serde(default))]
     pub target_passes: Vec<TargetPass>,
+}
+
+/// Why a Monte Carlo flight does not fly: its own failure before the first step (with its
+/// sampled V_H), or an error that is not a property of the flight ([`FailureKind::of`] has no
+/// kind for it), which ends the run. Boxed, the error keeps this small on the lane loop's
+/// path (the error is rare; a flight's failure is not).
+pub(crate) enum Unflown {
+    Failed(FailureKind, f64),
+    Fatal(Box<Error>),
+}
+
+impl Unflown {
+    #[cold]
+    pub(crate) fn of(e: Error, v_h: f64) -> Unflown {
+        match FailureKind::of(&e) {
+            Some(kind) => Unflown::Failed(kind, v_h),
+            None => Unflown::Fatal(Box::new(e)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flights_own_failure_is_kept_and_any_other_error_ends_the_run() {
+        let too_large = Error::TimeStepTooLarge {
+            time_step: 0.1,
+            limit: 0.05,
+            speed: 80.0,
+        };
+        assert!(matches!(
+            Unflown::of(too_large, 80.0),
+            Unflown::Failed(FailureKind::TimeStepTooLarge, v) if v == 80.0
+        ));
+        let bad = Error::InvalidParameter {
+            name: "initial_state.position",
+            value: 0.0,
+            reason: "starts inside a custom terminal target",
+        };
+        match Unflown::of(bad.clone(), 30.0) {
+            Unflown::Fatal(e) => assert_eq!(*e, bad),
+            Unflown::Failed(k, _) => panic!("{k:?}"),
+        }
+        // the lane loop's path stays small: a kind and a speed, or a pointer
+        assert!(std::mem::size_of::<Unflown>() <= 16);
+    }
 }
