@@ -296,7 +296,11 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                 let (i, v_h) = lanes[j].take().expect("an active lane");
                 let flown = match flown {
                     Ok(c) => Ok((v_h, c)),
-                    Err(h) => Err((FailureKind::of_halt(h).ok_or_else(|| Error::from(h))?, v_h)),
+                    Err(h) => {
+                        // the public error and its sorter: one mapping from errors to kinds
+                        let e = Error::from(h);
+                        Err((FailureKind::of(&e).ok_or(e)?, v_h))
+                    }
                 };
                 slots[(i - start) as usize] = Some(make(&sims[j], i, flown));
             }

@@ -2,7 +2,6 @@
 
 use crate::error::Error;
 use crate::impact::{KineticEnergy, PlaneCrossing, Surface};
-use crate::simulation::Halt;
 use crate::targets::{FacadePass, TargetPass};
 use glam::DVec3;
 
@@ -35,16 +34,6 @@ impl FailureKind {
             Error::NonFinite { .. } => Some(FailureKind::NonFinite),
             Error::TimeStepTooLarge { .. } => Some(FailureKind::TimeStepTooLarge),
             _ => None,
-        }
-    }
-
-    /// [`of`](Self::of) for the engine's stop reason, without building an `Error`.
-    #[inline]
-    pub(crate) fn of_halt(halt: Halt) -> Option<FailureKind> {
-        match halt {
-            Halt::TimeLimit { .. } => Some(FailureKind::TimeLimit),
-            Halt::NonFinite { .. } => Some(FailureKind::NonFinite),
-            Halt::FlightOver { .. } => None,
         }
     }
 }

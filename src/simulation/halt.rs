@@ -6,9 +6,9 @@ use crate::error::Error;
 /// went non-finite, it reached the time limit) and a step asked after the end. Small and
 /// `Copy` (16 bytes, where an [`Error`] is several times that), so that the Monte Carlo lanes
 /// carry their step results in registers instead of copying errors around. The public API
-/// returns the [`Error`] variant of the same name (`From`), and the Monte Carlo engine sorts
-/// it into a flight's failure without building an `Error`
-/// ([`FailureKind::of_halt`](crate::montecarlo::FailureKind)).
+/// returns the [`Error`] variant of the same name (`From`); the Monte Carlo engine turns a
+/// flight's `Halt` into that error only when the flight ends on it, and sorts it with
+/// [`FailureKind::of`](crate::montecarlo::FailureKind::of).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Halt {
     /// [`Error::NonFinite`]: the step starting at `time` (s) produced a non-finite state.
