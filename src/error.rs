@@ -270,14 +270,6 @@ pub enum DataError {
     },
 }
 
-impl DataError {
-    /// `wrap(self)`: the crate's error for this fault in the data `wrap` names (written at the
-    /// end of a constructor chain).
-    pub(crate) fn in_error(self, wrap: fn(DataError) -> Error) -> Error {
-        wrap(self)
-    }
-}
-
 /// The error family of coefficient tables until this release: now [`DataError`] inside
 /// [`Error::Table`].
 #[deprecated(note = "one family for gridded data: use `DataError` (inside `Error::Table`)")]

@@ -48,21 +48,19 @@ static GRIDS: [OnceLock<GriddedField>; 5] = [const { OnceLock::new() }; 5];
 /// The index of `name` in `names`, or the error `wrap` makes of its absence.
 fn index_of(names: &[&str], name: &str, wrap: fn(DataError) -> Error) -> Result<usize> {
     names.iter().position(|&n| n == name).ok_or_else(|| {
-        DataError::NotBuiltIn {
+        wrap(DataError::NotBuiltIn {
             name: name.to_string(),
             reason: format!("the built-in names are {}", names.join(", ")),
-        }
-        .in_error(wrap)
+        })
     })
 }
 
 #[cfg(not(feature = "cfd-data"))]
 fn not_compiled(name: &str, wrap: fn(DataError) -> Error) -> Error {
-    DataError::NotBuiltIn {
+    wrap(DataError::NotBuiltIn {
         name: name.to_string(),
         reason: "windborne was built without its `cfd-data` feature (on by default), which holds the CFD data".into(),
-    }
-    .in_error(wrap)
+    })
 }
 
 /// The built-in gridded field `name` (one of [`BUILTIN_GRIDS`]).

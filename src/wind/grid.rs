@@ -149,13 +149,12 @@ impl TryFrom<GridSpec> for GriddedField {
             (Some(file), None) => GriddedField::load(&file)?,
             (None, Some(name)) => super::builtin::builtin_grid(&name)?,
             (file, builtin) => {
-                return Err(crate::error::DataError::Format {
+                return Err(Error::Grid(crate::error::DataError::Format {
                     message: format!(
                         "a gridded field needs exactly one of `file` and `builtin` (got file {file:?}, builtin {builtin:?}); \
                          a field built in memory cannot be serialised by reference"
                     ),
-                }
-                .in_error(Error::Grid))
+                }))
             }
         };
         grid.placed(s.placement)?.with_background(s.background)
@@ -199,21 +198,19 @@ impl GriddedField {
     ) -> Result<Self> {
         for (name, a) in [("x", &x), ("y", &y), ("z", &z)] {
             if a.len() < 4 {
-                return Err(DataError::TooFewNodes {
+                return Err(Error::Grid(DataError::TooFewNodes {
                     axis: name,
                     count: a.len(),
                     needed: 4,
-                }
-                .in_error(Error::Grid));
+                }));
             }
             for (i, &v) in a.iter().enumerate() {
                 if !v.is_finite() || (i > 0 && v <= a[i - 1]) {
-                    return Err(DataError::NonMonotone {
+                    return Err(Error::Grid(DataError::NonMonotone {
                         axis: name,
                         index: i,
                         value: v,
-                    }
-                    .in_error(Error::Grid));
+                    }));
                 }
             }
         }
@@ -231,25 +228,24 @@ impl GriddedField {
             if found == n {
                 Ok(())
             } else {
-                Err(DataError::Size {
+                Err(Error::Grid(DataError::Size {
                     what,
                     found,
                     expected: n,
-                })
+                }))
             }
         };
-        check_len("velocity", data.velocity.len()).map_err(Error::Grid)?;
+        check_len("velocity", data.velocity.len())?;
         if let Some(k) = &data.k {
-            check_len("k", k.len()).map_err(Error::Grid)?;
+            check_len("k", k.len())?;
         }
         if let Some(e) = &data.epsilon {
-            check_len("epsilon", e.len()).map_err(Error::Grid)?;
+            check_len("epsilon", e.len())?;
             if data.k.is_none() {
-                return Err(DataError::Malformed {
+                return Err(Error::Grid(DataError::Malformed {
                     line: 0,
                     message: "epsilon given without k".into(),
-                }
-                .in_error(Error::Grid));
+                }));
             }
         }
         let node = |idx: usize| {
@@ -261,22 +257,22 @@ impl GriddedField {
                 Ok(())
             } else {
                 let (x, y, z) = node(idx);
-                Err(DataError::NonFinite {
+                Err(Error::Grid(DataError::NonFinite {
                     column,
                     value,
                     node: Node::Point { x, y, z },
-                })
+                }))
             }
         };
         for (idx, v) in data.velocity.iter().enumerate() {
             for (c, name) in v[..3].iter().zip(["u", "v", "w"]) {
-                check(name, idx, *c).map_err(Error::Grid)?;
+                check(name, idx, *c)?;
             }
         }
         for (name, col) in [("k", &data.k), ("epsilon", &data.epsilon)] {
             if let Some(col) = col {
                 for (idx, &v) in col.iter().enumerate() {
-                    check(name, idx, v).map_err(Error::Grid)?;
+                    check(name, idx, v)?;
                 }
             }
         }

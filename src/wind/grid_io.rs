@@ -90,12 +90,12 @@ impl GriddedField {
         if bytes.starts_with(&MAGIC[..6]) {
             Self::from_binary(bytes)
         } else {
-            let text = std::str::from_utf8(bytes)
-                .map_err(|e| DataError::Malformed {
+            let text = std::str::from_utf8(bytes).map_err(|e| {
+                Error::Grid(DataError::Malformed {
                     line: 0,
                     message: format!("not UTF-8 text: {e}"),
                 })
-                .map_err(Error::Grid)?;
+            })?;
             Self::from_csv(text)
         }
     }
@@ -110,51 +110,45 @@ impl GriddedField {
             let t = l.trim();
             !t.is_empty() && !t.starts_with('#')
         });
-        let (hline, header) = lines
-            .next()
-            .ok_or(DataError::Header {
-                line: 1,
-                expected: CSV_HEADER,
-                found: String::new(),
-            })
-            .map_err(Error::Grid)?;
+        let (hline, header) = lines.next().ok_or(Error::Grid(DataError::Header {
+            line: 1,
+            expected: CSV_HEADER,
+            found: String::new(),
+        }))?;
         let cols: Vec<&str> = header.split(',').map(str::trim).collect();
         let channels = match cols.as_slice() {
             ["x", "y", "z", "u", "v", "w"] => 3,
             ["x", "y", "z", "u", "v", "w", "k"] => 4,
             ["x", "y", "z", "u", "v", "w", "k", "epsilon"] => 5,
             _ => {
-                return Err(DataError::Header {
+                return Err(Error::Grid(DataError::Header {
                     line: hline + 1,
                     expected: CSV_HEADER,
                     found: header.to_string(),
-                }
-                .in_error(Error::Grid))
+                }))
             }
         };
         let mut rows: Vec<(usize, [f64; 8])> = Vec::new();
         for (i, line) in lines {
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
             if fields.len() != 3 + channels {
-                return Err(DataError::Malformed {
+                return Err(Error::Grid(DataError::Malformed {
                     line: i + 1,
                     message: format!("expected {} columns, found {}", 3 + channels, fields.len()),
-                }
-                .in_error(Error::Grid));
+                }));
             }
             let mut v = [0.0; 8];
             for (c, f) in fields.iter().enumerate() {
-                v[c] = f
-                    .parse::<f64>()
-                    .map_err(|e| DataError::Malformed {
+                v[c] = f.parse::<f64>().map_err(|e| {
+                    Error::Grid(DataError::Malformed {
                         line: i + 1,
                         message: format!("column {}: `{f}`: {e}", c + 1),
                     })
-                    .map_err(Error::Grid)?;
+                })?;
             }
             for (c, name) in ["x", "y", "z"].iter().enumerate() {
                 if !v[c].is_finite() {
-                    return Err(DataError::NonFinite {
+                    return Err(Error::Grid(DataError::NonFinite {
                         column: name,
                         value: v[c],
                         node: Node::Point {
@@ -162,8 +156,7 @@ impl GriddedField {
                             y: v[1],
                             z: v[2],
                         },
-                    }
-                    .in_error(Error::Grid));
+                    }));
                 }
             }
             rows.push((i + 1, v));
@@ -318,36 +311,32 @@ impl GriddedField {
     /// oversized file, and the errors of [`new`](Self::new).
     pub fn from_binary(bytes: &[u8]) -> Result<Self> {
         if bytes.len() < 28 || &bytes[..8] != MAGIC {
-            return Err(DataError::Format {
+            return Err(Error::Grid(DataError::Format {
                 message: "missing the `WBGRID` version-1 magic bytes".into(),
-            }
-            .in_error(Error::Grid));
+            }));
         }
         let u = |i: usize| u32::from_le_bytes(bytes[8 + 4 * i..12 + 4 * i].try_into().expect("4 bytes")) as usize;
         let (nx, ny, nz, channels, width) = (u(0), u(1), u(2), u(3), u(4));
         if !(3..=5).contains(&channels) || !matches!(width, 2 | 4 | 8) {
-            return Err(DataError::Format {
+            return Err(Error::Grid(DataError::Format {
                 message: format!("{channels} channels of width {width}: need 3–5 channels of 2, 4 or 8 bytes"),
-            }
-            .in_error(Error::Grid));
+            }));
         }
         let n = nx
             .checked_mul(ny)
             .and_then(|v| v.checked_mul(nz))
-            .ok_or(DataError::Format {
+            .ok_or(Error::Grid(DataError::Format {
                 message: "axis sizes overflow".into(),
-            })
-            .map_err(Error::Grid)?;
+            }))?;
         let scales_end = 28 + 8 * (nx + ny + nz);
         let axes_end = scales_end + if width == 2 { 16 * channels } else { 0 };
         let expected = axes_end + width * channels * n;
         if bytes.len() != expected {
-            return Err(DataError::Size {
+            return Err(Error::Grid(DataError::Size {
                 what: "binary file bytes",
                 found: bytes.len(),
                 expected,
-            }
-            .in_error(Error::Grid));
+            }));
         }
         let f64_at = |o: usize| f64::from_le_bytes(bytes[o..o + 8].try_into().expect("8 bytes"));
         let axis = |start: usize, len: usize| (0..len).map(|i| f64_at(28 + 8 * (start + i))).collect::<Vec<_>>();

@@ -97,12 +97,11 @@ fn check_axis(name: &'static str, axis: &[f64]) -> Result<()> {
     }
     for (i, &v) in axis.iter().enumerate() {
         if !v.is_finite() || (i > 0 && v <= axis[i - 1]) {
-            return Err(DataError::NonMonotone {
+            return Err(Error::RoofPressure(DataError::NonMonotone {
                 axis: name,
                 index: i,
                 value: v,
-            }
-            .in_error(Error::RoofPressure));
+            }));
         }
     }
     Ok(())
@@ -137,15 +136,14 @@ impl RoofPressureMap {
             });
         }
         if let Some(k) = cp.iter().position(|c| !c.is_finite()) {
-            return Err(DataError::NonFinite {
+            return Err(Error::RoofPressure(DataError::NonFinite {
                 column: "cp",
                 value: cp[k],
                 node: Node::Roof {
                     u: u[k / w.len()],
                     w: w[k % w.len()],
                 },
-            }
-            .in_error(Error::RoofPressure));
+            }));
         }
         Ok(Self { u, w, cp })
     }
@@ -162,9 +160,8 @@ impl RoofPressureMap {
             let t = l.trim();
             !t.is_empty() && !t.starts_with('#')
         });
-        let malformed = |line: usize, message: String| -> Error {
-            DataError::Malformed { line, message }.in_error(Error::RoofPressure)
-        };
+        let malformed =
+            |line: usize, message: String| -> Error { Error::RoofPressure(DataError::Malformed { line, message }) };
         let bad_header = |line: usize, found: &str| -> Error {
             Error::RoofPressure(DataError::Header {
                 line,
@@ -199,18 +196,16 @@ impl RoofPressureMap {
             match m {
                 Misfit::Duplicate(r) => {
                     let (u, w, _, line) = nodes[r];
-                    DataError::Duplicate {
+                    Error::RoofPressure(DataError::Duplicate {
                         node: Node::Roof { u, w },
                         line,
-                    }
-                    .in_error(Error::RoofPressure)
+                    })
                 }
                 Misfit::Hole(k) => {
                     let [u, w] = crate::nodes::node(&axes, k);
-                    DataError::Hole {
+                    Error::RoofPressure(DataError::Hole {
                         node: Node::Roof { u, w },
-                    }
-                    .in_error(Error::RoofPressure)
+                    })
                 }
             }
         })?;
@@ -230,12 +225,12 @@ impl RoofPressureMap {
     /// of [`from_csv`](Self::from_csv).
     pub fn load(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| DataError::Io {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Error::RoofPressure(DataError::Io {
                 path: path.display().to_string(),
                 message: e.to_string(),
             })
-            .map_err(Error::RoofPressure)?;
+        })?;
         Self::from_csv(&text)
     }
 
