@@ -217,12 +217,13 @@ impl TerminalSet {
     ) -> Option<RigidState> {
         let model = self.roof_contact?;
         let building = &self.buildings[index];
-        let (face, _) = building.face_at(seg.position(tau));
+        let touch = Self::touch(seg, tau, next, frame);
+        let (face, _) = building.face_at(touch.position);
         if !face.is_roof() {
             return None;
         }
         let (normal, plane) = building.face_plane(face);
-        let response = model.respond(normal, plane, &Self::touch(seg, tau, next, frame));
+        let response = model.respond(normal, plane, &touch);
         Self::continued(response, next, |p| building.contains(p))
     }
 
