@@ -143,12 +143,13 @@ impl<C: CoefficientModel> FlightModel<C> {
         }
     }
 
-    /// A derivative `d` with an external load added: v̇ gains F/m and ω̇ gains I⁻¹ M (body
-    /// axes).
+    /// A derivative `d` (of one flight or of flights in lanes) with an external load added:
+    /// v̇ gains F/m (`force`, global axes, N) and ω̇ gains I⁻¹ M (`moment`, body axes, N m),
+    /// lane by lane.
     #[inline(always)]
-    pub(crate) fn add_load(&self, d: LaneState<f64>, load: ExternalLoad) -> LaneState<f64> {
-        let force: V3<f64> = (load.force * self.inverse_mass).into();
-        let moment: V3<f64> = (load.moment * self.inverse_inertia).into();
+    pub(crate) fn add_load<T: Lane>(&self, d: LaneState<T>, force: V3<T>, moment: V3<T>) -> LaneState<T> {
+        let force = force * T::splat(self.inverse_mass);
+        let moment = moment.mul_elem(V3::splat(self.inverse_inertia));
         LaneState {
             velocity: d.velocity + force,
             angular_velocity: d.angular_velocity + moment,

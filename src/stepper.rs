@@ -36,7 +36,8 @@ pub fn rk4_step<C: CoefficientModel>(
 /// [`rk4_step`] with an external load added at every stage: `stage(stage, stage_time,
 /// elapsed, stage_state)` gives the wind (m/s) and the load ([`ExternalLoad`]) on the stage
 /// state (with its unnormalised quaternion). For load models that need the orientation, such
-/// as [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad); one flight at a time.
+/// as [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad). One lane of
+/// [`rk4_step_lanes_loaded`], so that a loaded flight alone and in lanes share one body.
 #[inline]
 pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
     model: &FlightModel<C>,
@@ -45,17 +46,46 @@ pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
     h: f64,
     mut stage: impl FnMut(u8, f64, f64, &RigidState) -> (DVec3, ExternalLoad),
 ) -> RigidState {
-    rk4_lanes(
+    let [next] = rk4_step_lanes_loaded::<f64, 1, C>(model, [state], [t], h, |_, k, time, elapsed, s| {
+        stage(k, time, elapsed, s)
+    });
+    next
+}
+
+/// [`rk4_step_loaded`] for `N` flights side by side in the lanes of `T`: lane j's wind and
+/// load come from `stage(j, stage, stage_time, elapsed, stage_state)`, asked lane by lane on
+/// that lane's own stage state (its unnormalised quaternion). The derivative and the load's
+/// accelerations are added in lanes with the same operations as for one flight, so each
+/// result is, bit for bit, that flight's [`rk4_step_loaded`] alone.
+#[inline(always)]
+pub(crate) fn rk4_step_lanes_loaded<T: Pack<N> + FlightLane, const N: usize, C: CoefficientModel>(
+    model: &FlightModel<C>,
+    states: [&RigidState; N],
+    t: [f64; N],
+    h: f64,
+    mut stage: impl FnMut(usize, u8, f64, f64, &RigidState) -> (DVec3, ExternalLoad),
+) -> [RigidState; N] {
+    rk4_lanes::<T, C, LaneLoad<T>>(
         model,
-        &LaneState::from(state),
+        &LaneState::pack(states),
         h,
-        |k, c, elapsed, s: &LaneState<f64>| {
-            let time = if k == 0 { t } else { t + c };
-            let (wind, load) = stage(k, time, elapsed, &RigidState::from(*s));
-            (wind.into(), load)
+        #[inline(always)]
+        |k: u8, c: f64, elapsed: f64, s: &LaneState<T>| {
+            let each: [RigidState; N] = s.unpack();
+            let (mut w, mut force, mut moment) = ([DVec3::ZERO; N], [DVec3::ZERO; N], [DVec3::ZERO; N]);
+            for j in 0..N {
+                let time = if k == 0 { t[j] } else { t[j] + c };
+                let (wind, load) = stage(j, k, time, elapsed, &each[j]);
+                (w[j], force[j], moment[j]) = (wind, load.force, load.moment);
+            }
+            let load = LaneLoad {
+                force: V3::pack(force),
+                moment: V3::pack(moment),
+            };
+            (V3::pack(w), load)
         },
     )
-    .into()
+    .unpack()
 }
 
 /// [`rk4_step`] for `N` flights of the same model side by side in the lanes of `T`, lane j
@@ -118,10 +148,17 @@ impl<T: Lane> StageLoad<T> for () {
     }
 }
 
-impl StageLoad<f64> for ExternalLoad {
+/// The [`ExternalLoad`]s of the lanes' flights: force (global axes, N) and moment (body
+/// axes, N m), lane j flight j's.
+pub(crate) struct LaneLoad<T: Lane> {
+    force: V3<T>,
+    moment: V3<T>,
+}
+
+impl<T: Lane> StageLoad<T> for LaneLoad<T> {
     #[inline(always)]
-    fn add_to<C: CoefficientModel>(self, model: &FlightModel<C>, d: LaneState<f64>) -> LaneState<f64> {
-        model.add_load(d, self)
+    fn add_to<C: CoefficientModel>(self, model: &FlightModel<C>, d: LaneState<T>) -> LaneState<T> {
+        model.add_load(d, self.force, self.moment)
     }
 }
 

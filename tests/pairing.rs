@@ -261,3 +261,22 @@ fn paired_flights_in_every_wind_field() {
         }
     }
 }
+
+#[test]
+fn paired_flights_with_a_release_load() {
+    // the surface-pressure load is asked lane by lane on each stage's attitude; the flights
+    // in lanes must still be the flights flown alone (the buildings' flow with EN 1991-1-4's
+    // roof pressures, panels released from both slopes, some ending on their roof)
+    use windborne::scenario::kordi_building_flow_scenario_deg;
+    for direction in [0.0, 45.0] {
+        let sc = kordi_building_flow_scenario_deg(direction).unwrap();
+        assert!(sc.wind.surface_pressure.is_some());
+        for lanes in widths() {
+            for threads in [1, 2] {
+                let r = run(&sc, AnalyticPlate::default(), 45, 17, threads, lanes);
+                let (landed, _) = check(&sc, AnalyticPlate::default(), 17, &r);
+                assert!(landed > 40, "{direction}°, {lanes:?}: {landed}");
+            }
+        }
+    }
+}

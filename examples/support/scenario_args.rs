@@ -3,8 +3,8 @@
 use super::cfd_axes::cfd_like_axes;
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::scenario::{
-    kordi_paper_scenario_deg, kordi_placed_grid, kordi_scenario_deg, kordi_scenario_with_deg, KordiField, Scenario,
-    KORDI_SPEED,
+    kordi_building_flow_scenario_deg, kordi_paper_scenario_deg, kordi_placed_grid, kordi_scenario_deg,
+    kordi_scenario_with_deg, KordiField, Scenario, KORDI_SPEED,
 };
 use windborne::targets::{Building, RoofContact};
 use windborne::wind::{GriddedField, WindFieldSpec};
@@ -17,8 +17,10 @@ pub struct ScenarioArgs {
     /// case: uniform wind, no building, its uniform gusts, V_H taken as the mean), uniform,
     /// profile (open-country log law), prime-wake (profile + PRIME wake of the source
     /// building), cfd (the built-in CFD field), grid-wake (the PRIME wake tabulated on a
-    /// CFD-like grid) or grid:FILE (a gridded field file, placed at the building centre,
-    /// profile outside); the named fields come with the source building solid, uniform gusts
+    /// CFD-like grid), buildings-load (the preset kordi_building_flow_scenario_deg: the
+    /// buildings' analytic flow with EN 1991-1-4's roof pressures at release, as it is) or
+    /// grid:FILE (a gridded field file, placed at the building centre, profile outside); the
+    /// named fields come with the source building solid, uniform gusts
     /// and V_H as the mean unless the options below say otherwise [default: preset for
     /// roof_panel, paper for throughput]
     #[arg(long)]
@@ -48,6 +50,7 @@ impl ScenarioArgs {
         let mut sc = match name {
             "preset" => kordi_scenario_deg(dir)?,
             "paper" => kordi_paper_scenario_deg(dir)?,
+            "buildings-load" => kordi_building_flow_scenario_deg(dir)?,
             "grid-wake" => {
                 let mut sc = kordi_scenario_with_deg(dir, KordiField::PrimeWake, true)?;
                 let WindFieldSpec::Wake(w) = &sc.wind.field else {
@@ -65,7 +68,7 @@ impl ScenarioArgs {
                 }
                 None => {
                     let f = KordiField::from_name(other).ok_or_else(|| {
-                        format!("unknown --field `{other}` (preset, paper, uniform, profile, prime-wake, cfd, grid-wake, grid:FILE)")
+                        format!("unknown --field `{other}` (preset, paper, buildings-load, uniform, profile, prime-wake, cfd, buildings, grid-wake, grid:FILE)")
                     })?;
                     kordi_scenario_with_deg(dir, f, true)?
                 }

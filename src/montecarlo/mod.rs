@@ -375,19 +375,6 @@ impl<C: CoefficientModel, W: WindSpeedSampler, G: ParallelGust> MonteCarlo<C, W,
                 }
             };
         }
-        // flights with a surface-pressure load step one at a time whatever the width
-        // (`advance_lanes`): one lane, and no lane loops of them compiled
-        if M::LOADED {
-            self.in_pool(|| {
-                self.stream(
-                    &proto,
-                    range,
-                    &fold,
-                    task!(1, |sims, r, emit| self.fly_plain::<f64, 1, M>(sims, r, emit)),
-                )
-            })?;
-            return fold.into_inner().unwrap_or_else(|e| e.into_inner()).finish();
-        }
         self.in_pool(|| match self.width {
             LaneWidth::One => self.stream(
                 &proto,

@@ -172,8 +172,8 @@ impl<G: GustModel + Clone, C: CoefficientModel> SimulationBuilder<G, C> {
         self
     }
     /// The roof's surface-pressure load near a building ([`SurfacePressureLoad`], a model
-    /// extension; default none). A flight with it is stepped one at a time, also in the
-    /// Monte Carlo engine's lanes.
+    /// extension; default none). The Monte Carlo engine flies such flights in its lanes too,
+    /// the load asked lane by lane on each stage's attitude (the same bits as alone).
     pub fn surface_pressure(mut self, load: Option<SurfacePressureLoad>) -> Self {
         self.scenario.wind.surface_pressure = load;
         self

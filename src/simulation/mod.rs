@@ -1,17 +1,16 @@
 //! The [`Simulation`] builder and driver: one plate, one flight, stepped or run to impact.
 
-use crate::aero::{AnalyticPlate, CoefficientModel, FlightLane};
+use crate::aero::{AnalyticPlate, CoefficientModel};
 use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::environment::Environment;
 use crate::error::{Error, Result};
 use crate::gust::{GustModel, NoGust, StageClock};
 use crate::impact::{Contact, Impact, PlaneCrossing};
-use crate::lanes::Pack;
 use crate::plate::Plate;
 use crate::rng::FlightRng;
 use crate::scenario::IntegrationParameters;
 use crate::state::RigidState;
-use crate::stepper::{rk4_step, rk4_step_lanes, rk4_step_loaded};
+use crate::stepper::{rk4_step, rk4_step_loaded};
 use crate::targets::{Building, Facade, FacadePass, GroundTouch, RoofContact, TargetPass};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
@@ -58,6 +57,7 @@ pub fn max_time_step(plate: &Plate, environment: &Environment, mean_speed: f64) 
 mod builder;
 mod detect;
 mod halt;
+mod lane_step;
 mod stage;
 mod target_set;
 
@@ -493,63 +493,6 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             },
         );
         self.step_end(t, next)
-    }
-
-    /// One step of each of `N` flights of the same configuration (same plate, model, step
-    /// and targets; the Monte Carlo engine's clones of one prototype), their RK4 stages
-    /// evaluated side by side in the lanes of `T`. Each result is, bit for bit, what
-    /// [`advance`](Self::advance) gives for that flight alone; if any flight cannot step
-    /// (ended, time limit), it returns its error and the others step alone.
-    ///
-    /// `M` says how the mean wind is evaluated ([`UniformMean`] for the uniform field only):
-    /// the Monte Carlo engine chooses it once per run, so that its lane loop holds one copy
-    /// of the step.
-    #[inline(always)]
-    pub(crate) fn advance_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
-        mut sims: [&mut Self; N],
-    ) -> [std::result::Result<bool, Halt>; N] {
-        if M::LOADED {
-            // the load needs each stage's attitude: these flights step one at a time
-            return std::array::from_fn(|k| sims[k].advance_in::<M>());
-        }
-        let mut t = [0.0; N];
-        for j in 0..N {
-            match sims[j].step_start() {
-                Ok(tj) => t[j] = tj,
-                // a flight that cannot step: the others step alone
-                Err(_) => return std::array::from_fn(|k| sims[k].advance_in::<M>()),
-            }
-        }
-        let h = sims[0].integration.time_step;
-        let clocks: [(u64, MeanWind); N] = std::array::from_fn(|j| (sims[j].step_index, sims[j].wind));
-        let next = {
-            // disjoint borrows of each simulation: model and state (shared), gust and RNG
-            let mut lanes = sims.each_mut().map(|s| {
-                let s: &mut Self = s;
-                (&s.model, &s.state, &mut s.gust, &mut s.rng, &s.field)
-            });
-            let model = lanes[0].0;
-            let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
-            rk4_step_lanes::<T, N, C, M>(
-                model,
-                states,
-                t,
-                h,
-                #[inline(always)]
-                |j, stage, time, elapsed, position| {
-                    let (_, _, gust, rng, field) = &mut lanes[j];
-                    let field: &WindFieldSpec = field;
-                    let clock = StageClock {
-                        step: clocks[j].0,
-                        stage,
-                        time,
-                        elapsed,
-                    };
-                    stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
-                },
-            )
-        };
-        std::array::from_fn(|j| sims[j].step_end(t[j], next[j]))
     }
 
     /// The checks before a step; returns the step's start time.

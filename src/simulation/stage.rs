@@ -10,8 +10,9 @@ use glam::DVec3;
 /// How a step evaluates the normalised mean wind: a type, so that each kind of field gets its
 /// own monomorphised step (the uniform field never needs the stage position).
 pub(crate) trait MeanWindOf: StagePositions {
-    /// True for flights with an [`ExternalLoad`] model ([`SurfacePressureLoad`]): stepped one
-    /// at a time by [`rk4_step_loaded`].
+    /// True for flights with an [`ExternalLoad`] model ([`SurfacePressureLoad`]): stepped by
+    /// [`rk4_step_loaded`] alone and by `rk4_step_lanes_loaded` in lanes, the load asked on
+    /// each stage's state.
     const LOADED: bool = false;
     /// u(x, t) of `field`.
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3;

@@ -287,18 +287,41 @@ impl BuildingWake {
 
     /// PRIME's speed factor u/u_a at a global position (1 outside the wake).
     pub fn speed_factor(&self, position: DVec3) -> f64 {
-        let g = &self.geometry;
-        let s = &self.scales;
-        let x = position.x - s.upwind_x;
+        let x = position.x - self.scales.upwind_x;
         if x <= 0.0 {
             return 1.0;
         }
+        let zc = self.cavity_top(x);
+        self.speed_factor_in(position, x, zc, self.wake_height(x, zc))
+    }
+
+    /// [`speed_factor`](Self::speed_factor) and [`streamline_slope`](Self::streamline_slope)
+    /// at one position, the cavity top and the wake's height computed once for both (the
+    /// same bits as the two asked apart).
+    #[inline]
+    pub fn speed_factor_and_slope(&self, position: DVec3) -> (f64, f64) {
+        let x = position.x - self.scales.upwind_x;
+        if x <= 0.0 {
+            return (1.0, 0.0);
+        }
+        let zc = self.cavity_top(x);
+        let hw = self.wake_height(x, zc);
+        (
+            self.speed_factor_in(position, x, zc, hw),
+            self.streamline_slope_in(position, x, hw),
+        )
+    }
+
+    /// [`speed_factor`](Self::speed_factor) at x' = `x` > 0 from the upwind face, with the
+    /// cavity top `zc` and the wake's height `hw` there.
+    #[inline]
+    fn speed_factor_in(&self, position: DVec3, x: f64, zc: f64, hw: f64) -> f64 {
+        let g = &self.geometry;
+        let s = &self.scales;
         let z = position.y - g.centre.y;
         let y = (position.z - g.centre.z).abs();
         let (l, w, r) = (g.along_wind, g.across_wind, s.r);
         let xr = x * s.inv_r;
-        let zc = self.cavity_top(x);
-        let hw = self.wake_height(x, zc);
         if z >= hw {
             return 1.0;
         }
@@ -445,9 +468,20 @@ impl BuildingWake {
     /// has no top; here it fades to 0 over the 0.2 R below the wake's height h_w and is 0
     /// above it (this crate's regularisation).
     pub fn streamline_slope(&self, position: DVec3) -> f64 {
+        let x = position.x - self.scales.upwind_x;
+        if x <= self.geometry.along_wind {
+            return 0.0;
+        }
+        let zc = self.cavity_top(x);
+        self.streamline_slope_in(position, x, self.wake_height(x, zc))
+    }
+
+    /// [`streamline_slope`](Self::streamline_slope) at x' = `x` from the upwind face, with
+    /// the wake's height `hw` there.
+    #[inline]
+    fn streamline_slope_in(&self, position: DVec3, x: f64, hw: f64) -> f64 {
         let g = &self.geometry;
         let s = &self.scales;
-        let x = position.x - s.upwind_x;
         let (l, w, h, r) = (g.along_wind, g.across_wind, g.height, s.r);
         if x <= l {
             return 0.0;
@@ -472,7 +506,6 @@ impl BuildingWake {
         // PRIME's slope has no top (the plume rise it serves stays in the wake): here it
         // ends at the wake's height h_w, faded out over the 0.2 R below it (this crate's
         // regularisation, so that the field above the wake is the profile)
-        let hw = self.wake_height(x, self.cavity_top(x));
         if z >= hw {
             return 0.0;
         }

@@ -274,3 +274,27 @@ fn a_street_canyon_by_hand() {
         assert_eq!(w.canyon(p, s), (0.0, 0.0), "{p}");
     }
 }
+
+#[test]
+fn speed_factor_and_slope_together_are_the_two_apart_bit_for_bit() {
+    // over the roof, the cavity, the far wake, beside and above it, and upwind
+    for w in [kordi(0.0), kordi(30.0), cube_wake(10.0)] {
+        let mut inside = 0;
+        for i in 0..40 {
+            for j in 0..12 {
+                for k in 0..9 {
+                    let p = DVec3::new(
+                        -12.0 + 2.0 * f64::from(i),
+                        0.8 * f64::from(j),
+                        -8.0 + 2.0 * f64::from(k),
+                    );
+                    let (f, s) = w.speed_factor_and_slope(p);
+                    assert_eq!(f.to_bits(), w.speed_factor(p).to_bits(), "{p}");
+                    assert_eq!(s.to_bits(), w.streamline_slope(p).to_bits(), "{p}");
+                    inside += usize::from(f < 1.0 && s != 0.0);
+                }
+            }
+        }
+        assert!(inside > 100, "the sample must reach the wake: {inside}");
+    }
+}

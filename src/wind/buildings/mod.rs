@@ -298,7 +298,12 @@ impl Prepared {
     /// `mask` is Π_j (1 − w_j), the product of every building's footprint weight at `p`
     /// (this one's included), which keeps the cavity off every roof; read only with a cavity.
     fn at(&self, position: DVec3, wakes: bool, downwash: bool, mask: f64) -> (f64, f64, DVec3, (f64, f64)) {
-        let wake = if wakes { self.wake.speed_factor(position) } else { 1.0 };
+        // the wake's speed factor and, with the downwash, its streamline slope, together
+        let (wake, slope) = match (wakes, downwash) {
+            (true, true) => self.wake.speed_factor_and_slope(position),
+            (true, false) => (self.wake.speed_factor(position), 0.0),
+            _ => (1.0, 0.0),
+        };
         let local = self.building.to_local(position);
         let weight = self.roof.footprint_weight(local.x, local.z);
         // the lee cavity's reversed flow R and its replacement weight b (off the roof)
@@ -317,16 +322,11 @@ impl Prepared {
         };
         // PRIME's downwash behind the building, off the roof's footprint, ramped in over
         // 0.1 R behind the leeward face of the wake's projected box
-        let sink = if wakes && downwash {
-            let slope = self.wake.streamline_slope(position);
-            if slope == 0.0 {
-                0.0
-            } else {
-                let behind = self.wake.behind(position) / (0.1 * self.wake.scale_length());
-                wake * slope * super::smoothstep(behind.min(1.0)) * (1.0 - weight)
-            }
-        } else {
+        let sink = if slope == 0.0 {
             0.0
+        } else {
+            let behind = self.wake.behind(position) / (0.1 * self.wake.scale_length());
+            wake * slope * super::smoothstep(behind.min(1.0)) * (1.0 - weight)
         };
         if local.y > self.top {
             return (wake, sink, DVec3::ZERO, (keep, reverse));
