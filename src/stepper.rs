@@ -134,8 +134,8 @@ pub(crate) trait StagePositions {
     const NEEDED: bool;
 }
 
-/// A load added to the right-hand side at a stage: `()` for none (the paper's model), an
-/// [`ExternalLoad`] for one flight.
+/// A load added to the right-hand side at a stage: `()` for none (the paper's model), a
+/// [`LaneLoad`] (each lane's [`ExternalLoad`]) for loaded flights, one or several in lanes.
 pub(crate) trait StageLoad<T: Lane> {
     /// `d` with the load's accelerations added.
     fn add_to<C: CoefficientModel>(self, model: &FlightModel<C>, d: LaneState<T>) -> LaneState<T>;

@@ -279,4 +279,13 @@ fn paired_flights_with_a_release_load() {
             }
         }
     }
+    // a time limit that some flights reach: a lane that cannot step makes the others step
+    // alone (`advance_lanes`), and the failures are the flights' own
+    let mut sc = kordi_building_flow_scenario_deg(0.0).unwrap();
+    sc.integration.time_limit = 2.5;
+    for lanes in widths() {
+        let r = run(&sc, AnalyticPlate::default(), 45, 18, 2, lanes);
+        let (landed, failed) = check(&sc, AnalyticPlate::default(), 18, &r);
+        assert!(landed > 5 && failed > 5, "{lanes:?}: {landed} landed, {failed} failed");
+    }
 }

@@ -64,7 +64,8 @@ impl MeanWindOf for FieldMean {
     }
 }
 
-/// Any field, with the surface-pressure load: one flight at a time.
+/// Any field, with the surface-pressure load (stepped alone and in lanes, the load asked on
+/// each stage's state).
 pub(crate) struct LoadedMean;
 
 impl StagePositions for LoadedMean {

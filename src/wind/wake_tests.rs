@@ -277,24 +277,49 @@ fn a_street_canyon_by_hand() {
 
 #[test]
 fn speed_factor_and_slope_together_are_the_two_apart_bit_for_bit() {
-    // over the roof, the cavity, the far wake, beside and above it, and upwind
+    // upwind, over the roof, in the cavity (z ≤ z_c), in the far wake, beside it (the taper),
+    // above the wake's height and at a NaN position; each region must be sampled
+    let same = |w: &BuildingWake, p: DVec3| {
+        let (f, s) = w.speed_factor_and_slope(p);
+        assert_eq!(f.to_bits(), w.speed_factor(p).to_bits(), "{p}");
+        assert_eq!(s.to_bits(), w.streamline_slope(p).to_bits(), "{p}");
+    };
     for w in [kordi(0.0), kordi(30.0), cube_wake(10.0)] {
-        let mut inside = 0;
+        let (mut cavity, mut far, mut beside, mut above) = (0, 0, 0, 0);
+        let (l, r) = (w.geometry.along_wind, w.scales.r);
         for i in 0..40 {
-            for j in 0..12 {
+            for j in 0..30 {
                 for k in 0..9 {
                     let p = DVec3::new(
                         -12.0 + 2.0 * f64::from(i),
                         0.8 * f64::from(j),
                         -8.0 + 2.0 * f64::from(k),
                     );
-                    let (f, s) = w.speed_factor_and_slope(p);
-                    assert_eq!(f.to_bits(), w.speed_factor(p).to_bits(), "{p}");
-                    assert_eq!(s.to_bits(), w.streamline_slope(p).to_bits(), "{p}");
-                    inside += usize::from(f < 1.0 && s != 0.0);
+                    same(&w, p);
+                    let x = p.x - w.scales.upwind_x;
+                    if x <= 0.0 {
+                        continue;
+                    }
+                    let (z, y) = (p.y - w.geometry.centre.y, (p.z - w.geometry.centre.z).abs());
+                    let zc = w.cavity_top(x);
+                    let hw = w.wake_height(x, zc);
+                    if z >= hw {
+                        above += 1;
+                    } else if y > 0.5 * w.geometry.across_wind && y < 0.5 * w.geometry.across_wind + r / 3.0 {
+                        beside += 1;
+                    } else if x > l && z <= zc {
+                        cavity += 1;
+                    } else if x > l + w.scales.cavity_length {
+                        far += 1;
+                    }
                 }
             }
         }
-        assert!(inside > 100, "the sample must reach the wake: {inside}");
+        assert!(
+            cavity > 5 && far > 50 && beside > 20 && above > 50,
+            "{cavity} {far} {beside} {above}"
+        );
+        same(&w, DVec3::new(f64::NAN, 3.0, 0.0));
+        same(&w, DVec3::new(5.0, f64::NAN, 0.0));
     }
 }
