@@ -35,43 +35,52 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         }
         let h = sims[0].integration.time_step;
         let clocks: [(u64, MeanWind); N] = std::array::from_fn(|j| (sims[j].step_index, sims[j].wind));
-        let next = if M::LOADED {
-            Self::loaded_lanes::<T, N, M>(&mut sims, t, h, clocks)
-        } else {
-            // disjoint borrows of each simulation: model and state (shared), gust and RNG
-            let mut lanes = sims.each_mut().map(|s| {
-                let s: &mut Self = s;
-                (&s.model, &s.state, &mut s.gust, &mut s.rng, &s.field)
-            });
-            let model = lanes[0].0;
-            let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
-            rk4_step_lanes::<T, N, C, M>(
-                model,
-                states,
-                t,
-                h,
-                #[inline(always)]
-                |j, stage, time, elapsed, position| {
-                    let (_, _, gust, rng, field) = &mut lanes[j];
-                    let field: &WindFieldSpec = field;
-                    let clock = StageClock {
-                        step: clocks[j].0,
-                        stage,
-                        time,
-                        elapsed,
-                    };
-                    stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
-                },
-            )
-        };
+        // each kind of mean wind instantiates only its own lane step (`MeanWindOf::lane_step`)
+        let next = M::lane_step::<T, N, G, C>(&mut sims, t, h, clocks);
         std::array::from_fn(|j| sims[j].step_end(t[j], next[j]))
+    }
+
+    /// The RK4 step of [`advance_lanes`](Self::advance_lanes) for flights without a load:
+    /// each lane's wind asked at its stage position.
+    #[inline(always)]
+    pub(super) fn plain_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
+        sims: &mut [&mut Self; N],
+        t: [f64; N],
+        h: f64,
+        clocks: [(u64, MeanWind); N],
+    ) -> [RigidState; N] {
+        // disjoint borrows of each simulation: model and state (shared), gust and RNG
+        let mut lanes = sims.each_mut().map(|s| {
+            let s: &mut Self = s;
+            (&s.model, &s.state, &mut s.gust, &mut s.rng, &s.field)
+        });
+        let model = lanes[0].0;
+        let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
+        rk4_step_lanes::<T, N, C, M>(
+            model,
+            states,
+            t,
+            h,
+            #[inline(always)]
+            |j, stage, time, elapsed, position| {
+                let (_, _, gust, rng, field) = &mut lanes[j];
+                let field: &WindFieldSpec = field;
+                let clock = StageClock {
+                    step: clocks[j].0,
+                    stage,
+                    time,
+                    elapsed,
+                };
+                stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
+            },
+        )
     }
 
     /// The RK4 step of [`advance_lanes`](Self::advance_lanes) for flights with the
     /// surface-pressure load: each lane's wind and load asked on its own stage state (the
     /// load needs the attitude), as [`advance_loaded`](Self::advance_loaded) does for one.
     #[inline(always)]
-    fn loaded_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
+    pub(super) fn loaded_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
         sims: &mut [&mut Self; N],
         t: [f64; N],
         h: f64,

@@ -5,7 +5,7 @@ from the site's extent, the same inlet, turbulence model and schemes as the Kord
 (make_case.py), a decomposition for N processes, the export grid covering the site and the
 case's provenance.
 
-    site_case.py CASE_DIR --site site.json --direction DEG [--mesh base|fine]
+    site_case.py CASE_DIR --site site.json --direction DEG [--mesh base|fine|finer]
                  [--procs N] [--iterations N] [--reference-building NAME]
 
 `site.json` is a `Site` ({"name", "buildings": [{"name", "centre": [x, z], "base", "width",
@@ -29,7 +29,8 @@ most 3 %: the lateral and top margins are widened by steps of 10 % until it is (
 several houses needs it). Background cells 2.5 m (as the Kordi base mesh), refined to 1.25 m in a box
 around the site and its near wake (2H upstream and aside, 8H behind, up to 3H) and 0.625 m in
 one around the site alone (1H around, up to 1.7H), and each building's surface at level 3
-(0.31 m), its roof in distance bands at --mesh fine (0.16 m within 1 m).
+(0.31 m), its roof in distance bands at --mesh fine (0.16 m within 1 m) and --mesh finer
+(0.078 m within 0.5 m and 0.16 m within 1.5 m, the Kordi case's `finer`).
 
 Writes case.json (the provenance: the site's digest, the direction, mesh, inlet, iterations,
 processes, domain, blockage, reference height and speed) and export_grid.json (the bounds of
@@ -260,7 +261,7 @@ def write_case(case, site, theta, mesh="base", procs=1, iterations=1200, inlet="
     h = tallest
     wake = ((lo[0] - 2 * h, lo[1] - 2 * h, -1.0), (hi[0] + 8 * h, hi[1] + 2 * h, 3 * h))
     near = ((lo[0] - h, lo[1] - h, -1.0), (hi[0] + h, hi[1] + h, 1.7 * h))
-    bands = {"base": (), "fine": ((1.0, 4),)}[mesh]
+    bands = {"base": (), "fine": ((1.0, 4),), "finer": ((0.5, 5), (1.5, 4))}[mesh]
     make_case.block_mesh(case, ((x0, x1), (y0, y1), (z0, z1)), (nx, ny, nz))
     loc = outside_everything(verts, ((x0, x1, nx), (y0, y1, ny), (z0, z1, nz)))
     fmt = lambda p: "(%.3f %.3f %.3f)" % p  # noqa: E731
@@ -316,7 +317,7 @@ def main():
     ap.add_argument("case")
     ap.add_argument("--site", required=True, help="a Site or SiteStudy JSON file")
     ap.add_argument("--direction", type=float, required=True, help="the site's wind direction, degrees")
-    ap.add_argument("--mesh", choices=("base", "fine"), default="base")
+    ap.add_argument("--mesh", choices=("base", "fine", "finer"), default="base")
     ap.add_argument("--procs", type=int, default=1)
     ap.add_argument("--iterations", type=int, default=1200)
     ap.add_argument("--inlet", choices=sorted(make_case.INLET_CMU), default="pd")

@@ -2,14 +2,15 @@
 """Writes the roof C_p map of every building of a solved site case (site_case.py, then
 run_site_case.sh) as windborne's `RoofPressureMap` CSV, one file per building:
 
-    site_roof_maps.py CASE_DIR PREFIX --site site.json
+    site_roof_maps.py CASE_DIR PREFIX --site site.json [--mean]
 
 writes PREFIX_<building name>.csv. Each map is the roof's external C_p = (p - p_ref)/(0.5 U_ref^2)
 on a 19 x 21 node grid of the building's axes (u across its ridge, u < 0 the slope that faces
 +u's opposite, w along the ridge, m, edges included), at each node the Gaussian-weighted
 (sigma = 0.35 m, cut off at 3 sigma) mean of the roof faces on the node's side of the ridge
 (both sides on the ridge line): the Kordi house's rule (export.py `write_roof_map`). p is the
-building patch's face value at the latest time (`postProcess` surfaces, cell values); p_ref
+building patch's face value at the latest time (`postProcess` surfaces, cell values), or with
+--mean the iteration average pMean that average_case.sh wrote (the same rule for both); p_ref
 is p sampled 3 H upstream of the site's most upstream point at the reference height, on the
 domain's centre line across the wind (H the tallest ridge). A roof face is a face of the
 building patch inside a building's footprint (0.05 m tolerance) above its eaves (less
@@ -94,7 +95,9 @@ def main():
     ap.add_argument("case")
     ap.add_argument("prefix")
     ap.add_argument("--site", required=True, help="the case's site (JSON, as given to site_case.py)")
+    ap.add_argument("--mean", action="store_true", help="map pMean (average_case.sh) instead of p")
     a = ap.parse_args()
+    field = "pMean" if a.mean else "p"
     case = a.case
     record, site = site_case.solved_case(case, a.site)
     theta = float(record["direction_deg"])
@@ -108,7 +111,7 @@ def main():
         libs            (sampling);
         interpolationScheme cell;
         surfaceFormat   raw;
-        fields          (p);
+        fields          ({field});
         surfaces
         (
             building {{ type patch; patches (building); interpolate false; }}
@@ -120,7 +123,7 @@ def main():
         libs            (sampling);
         interpolationScheme cellPoint;
         setFormat       raw;
-        fields          (p);
+        fields          ({field});
         sets
         (
             reference {{ type cloud; axis xyz; points (({ref[0]:.6f} {ref[1]:.6f} {ref[2]:.6f})); }}
@@ -128,19 +131,23 @@ def main():
     }}
 }}
 """)
-    subprocess.run(["postProcess", "-dict", "system/sampleRoofs", "-latestTime", "-fields", "(p)"], cwd=case,
+    subprocess.run(["postProcess", "-dict", "system/sampleRoofs", "-latestTime", "-fields", f"({field})"], cwd=case,
                    env=export.env(), check=True, stdout=open(f"{case}/log.sampleRoofs", "w"), stderr=subprocess.STDOUT)
     latest = lambda pattern: sorted(glob.glob(pattern), key=lambda p: float(p.split("/")[-2]))[-1]
-    faces = export.read_columns(latest(f"{case}/postProcessing/roofPressure/*/p_building.raw"))
-    (p_ref_row,) = export.read_columns(latest(f"{case}/postProcessing/referencePressure/*/reference_p.xy"))
+    faces = export.read_columns(latest(f"{case}/postProcessing/roofPressure/*/{field}_building.raw"))
+    (p_ref_row,) = export.read_columns(latest(f"{case}/postProcessing/referencePressure/*/reference_{field}.xy"))
     p_ref = p_ref_row[3]
     u_ref = record["U_ref"]
+    averaged = ""
+    if a.mean:
+        with open(f"{case}/averaged.txt") as f:
+            averaged = f"; then {f.read().strip()}, the map their mean pMean"
     for b in site["buildings"]:
         mine = roof_faces(b, theta, [(r[0], r[1], r[2], r[3]) for r in faces])
         header = [
             f"# {site['name']}: building {b['name']} roof, external Cp = (p - p_ref)/(0.5 U_ref^2), U_ref = {u_ref} m/s at "
             f"{record['reference_height']:.4f} m, wind direction {theta:g} deg (the site's),",
-            f"# from OpenFOAM case {os.path.basename(os.path.normpath(case))} ({record['iterations']} iterations, "
+            f"# from OpenFOAM case {os.path.basename(os.path.normpath(case))} ({record['iterations']} iterations{averaged}, "
             f"mesh {record['mesh']}; tools/cfd/site_roof_maps.py); p_ref at ({ref[0]:.1f}, {ref[1]:.1f}, {ref[2]:.2f}) (OpenFOAM frame);",
             f"# building axes: u across the ridge, w along it, m; {len(mine)} roof faces, Gaussian sigma {SIGMA} m",
             # the provenance windborne's ComputedRoofMap reads (a site study checks it)

@@ -196,6 +196,17 @@ class SiteCase(unittest.TestCase):
             for p in pts:
                 self.assertTrue(all(lo[i] <= p[i] <= hi[i] for i in range(3)), (box, p))
 
+    def test_the_finer_mesh_refines_each_roof_in_two_bands(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            case = os.path.join(tmp, "finer")
+            subprocess.run(
+                [sys.executable, os.path.join(HERE, "site_case.py"), case, "--site", self.site_file,
+                 "--direction", str(THETA), "--mesh", "finer"], capture_output=True, text=True, check=True)
+            with open(os.path.join(case, "system/snappyHexMeshDict")) as f:
+                self.assertIn("roof { mode distance; levels ((0.5 5) (1.5 4)); }", f.read())
+            with open(os.path.join(case, "case.json")) as f:
+                self.assertEqual(json.load(f)["mesh"], "finer")
+
     def test_the_decomposition_and_the_run_script_agree(self):
         self.assertIn(f"numberOfSubdomains {PROCS};", self.read("system/decomposeParDict"))
         self.assertIn("method          simple;", self.read("system/decomposeParDict"))
