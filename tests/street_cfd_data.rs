@@ -203,3 +203,48 @@ fn the_streets_roof_maps_load_and_show_the_sheltered_roofs() {
         assert!((ww - alone45.0).abs() < 0.1, "{h} at 45°: {ww} against {alone45:?}");
     }
 }
+
+/// Region means of u (/U_ref) of a committed probe file, by region name.
+fn region_u(file: &str) -> Vec<(String, Vec<[f64; 3]>)> {
+    let text = std::fs::read_to_string(format!("{}/data/cfd/street/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let mut out: Vec<(String, Vec<[f64; 3]>)> = Vec::new();
+    for l in text.lines().filter(|l| !l.starts_with('#') && !l.starts_with("region")) {
+        let r: Vec<&str> = l.split(',').collect();
+        let u = [7, 8, 9].map(|i| r[i].parse::<f64>().unwrap());
+        match out.iter_mut().find(|(n, _)| n == r[0]) {
+            Some((_, v)) => v.push(u),
+            None => out.push((r[0].to_string(), vec![u])),
+        }
+    }
+    out
+}
+
+/// RMS of |Δu| between two probe files, over the probes of `region`.
+fn rms_between(a: &str, b: &str, region: &str) -> f64 {
+    let (pa, pb) = (region_u(a), region_u(b));
+    let find = |p: &Vec<(String, Vec<[f64; 3]>)>| p.iter().find(|(n, _)| n == region).unwrap().1.clone();
+    let (va, vb) = (find(&pa), find(&pb));
+    assert_eq!(va.len(), vb.len());
+    let s: f64 = va
+        .iter()
+        .zip(&vb)
+        .map(|(x, y)| (0..3).map(|i| (x[i] - y[i]).powi(2)).sum::<f64>())
+        .sum();
+    (s / va.len() as f64).sqrt()
+}
+
+#[test]
+fn the_street_mesh_study_converges_on_the_fine_mesh() {
+    // tools/cfd/README.md: the three meshes' averaged probes; fine → finer moves them by
+    // ~0.01–0.02 U_ref, base → fine by ~0.16, and averaging the base run by ~0.05
+    for region in ["wake", "roof"] {
+        let converged = rms_between("probes_0_fine_avg.csv", "probes_0_finer_avg.csv", region);
+        let mesh = rms_between("probes_0_avg.csv", "probes_0_fine_avg.csv", region);
+        let averaging = rms_between("probes_0.csv", "probes_0_avg.csv", region);
+        assert!(converged < 0.03, "{region}: fine → finer {converged}");
+        assert!(mesh > 0.1 && mesh > 4.0 * converged, "{region}: base → fine {mesh}");
+        assert!(averaging < 0.08, "{region}: base averaging {averaging}");
+    }
+    let up = rms_between("probes_0_fine_avg.csv", "probes_0_finer_avg.csv", "upstream");
+    assert!(up < 0.005, "{up}");
+}
