@@ -141,7 +141,7 @@ def main():
     averaged = ""
     if a.mean:
         with open(f"{case}/averaged.txt") as f:
-            averaged = f"; then {f.read().strip()}, the map their mean pMean"
+            averaged = f"; {f.read().strip()}, the map their mean pMean"
     for b in site["buildings"]:
         mine = roof_faces(b, theta, [(r[0], r[1], r[2], r[3]) for r in faces])
         header = [
