@@ -33,30 +33,13 @@ pub fn rk4_step<C: CoefficientModel>(
     .into()
 }
 
-/// [`rk4_step`] with an external load added at every stage: `stage(stage, stage_time,
-/// elapsed, stage_state)` gives the wind (m/s) and the load ([`ExternalLoad`]) on the stage
-/// state (with its unnormalised quaternion). For load models that need the orientation, such
-/// as [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad). One lane of
-/// [`rk4_step_lanes_loaded`], so that a loaded flight alone and in lanes share one body.
-#[inline]
-pub(crate) fn rk4_step_loaded<C: CoefficientModel>(
-    model: &FlightModel<C>,
-    state: &RigidState,
-    t: f64,
-    h: f64,
-    mut stage: impl FnMut(u8, f64, f64, &RigidState) -> (DVec3, ExternalLoad),
-) -> RigidState {
-    let [next] = rk4_step_lanes_loaded::<f64, 1, C>(model, [state], [t], h, |_, k, time, elapsed, s| {
-        stage(k, time, elapsed, s)
-    });
-    next
-}
-
-/// [`rk4_step_loaded`] for `N` flights side by side in the lanes of `T`: lane j's wind and
-/// load come from `stage(j, stage, stage_time, elapsed, stage_state)`, asked lane by lane on
-/// that lane's own stage state (its unnormalised quaternion). The derivative and the load's
-/// accelerations are added in lanes with the same operations as for one flight, so each
-/// result is, bit for bit, that flight's [`rk4_step_loaded`] alone.
+/// [`rk4_step`] with an external load added at every stage, for `N` flights side by side in
+/// the lanes of `T` (one flight alone in one lane of `f64`): lane j's wind (m/s) and load
+/// ([`ExternalLoad`]) come from `stage(j, stage, stage_time, elapsed, stage_state)`, asked lane
+/// by lane on that lane's own stage state (its unnormalised quaternion), for load models that
+/// need the orientation, such as [`SurfacePressureLoad`](crate::wind::SurfacePressureLoad).
+/// The derivative and the load's accelerations are added in lanes with the same operations
+/// as for one flight, so each result is, bit for bit, that flight stepped alone.
 #[inline(always)]
 pub(crate) fn rk4_step_lanes_loaded<T: Pack<N> + FlightLane, const N: usize, C: CoefficientModel>(
     model: &FlightModel<C>,

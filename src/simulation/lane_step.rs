@@ -4,12 +4,13 @@
 use super::stage::{stage_wind, MeanWindOf};
 use super::{Halt, Simulation};
 use crate::aero::{CoefficientModel, FlightLane};
-use crate::dynamics::ExternalLoad;
+use crate::dynamics::{ExternalLoad, FlightModel};
 use crate::gust::{GustModel, StageClock};
 use crate::lanes::Pack;
+use crate::rng::FlightRng;
 use crate::state::RigidState;
 use crate::stepper::{rk4_step_lanes, rk4_step_lanes_loaded};
-use crate::wind::{MeanWind, WindFieldSpec};
+use crate::wind::{MeanWind, SurfacePressureLoad, WindFieldSpec};
 
 impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
     /// One step of each of `N` flights of the same configuration (same plate, model, step
@@ -35,27 +36,43 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         }
         let h = sims[0].integration.time_step;
         let clocks: [(u64, MeanWind); N] = std::array::from_fn(|j| (sims[j].step_index, sims[j].wind));
-        // each kind of mean wind instantiates only its own lane step (`MeanWindOf::lane_step`)
-        let next = M::lane_step::<T, N, G, C>(&mut sims, t, h, clocks);
+        let next = if M::LOADED {
+            Self::loaded_lanes::<T, N, M>(&mut sims, t, h, clocks)
+        } else {
+            Self::plain_lanes::<T, N, M>(&mut sims, t, h, clocks)
+        };
         std::array::from_fn(|j| sims[j].step_end(t[j], next[j]))
+    }
+
+    /// Disjoint borrows of each simulation's parts that a lane step reads (the model and the
+    /// state shared) and writes (its gust model and RNG).
+    #[inline(always)]
+    fn lane_parts<'a, const N: usize>(sims: &'a mut [&mut Self; N]) -> [LaneParts<'a, G, C>; N] {
+        sims.each_mut().map(|s| {
+            let s: &'a mut Self = s;
+            LaneParts {
+                model: &s.model,
+                state: &s.state,
+                gust: &mut s.gust,
+                rng: &mut s.rng,
+                field: &s.field,
+                pressure: s.pressure.as_deref(),
+            }
+        })
     }
 
     /// The RK4 step of [`advance_lanes`](Self::advance_lanes) for flights without a load:
     /// each lane's wind asked at its stage position.
     #[inline(always)]
-    pub(super) fn plain_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
+    fn plain_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
         sims: &mut [&mut Self; N],
         t: [f64; N],
         h: f64,
         clocks: [(u64, MeanWind); N],
     ) -> [RigidState; N] {
-        // disjoint borrows of each simulation: model and state (shared), gust and RNG
-        let mut lanes = sims.each_mut().map(|s| {
-            let s: &mut Self = s;
-            (&s.model, &s.state, &mut s.gust, &mut s.rng, &s.field)
-        });
-        let model = lanes[0].0;
-        let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
+        let mut lanes = Self::lane_parts(sims);
+        let model = lanes[0].model;
+        let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].state);
         rk4_step_lanes::<T, N, C, M>(
             model,
             states,
@@ -63,22 +80,21 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             h,
             #[inline(always)]
             |j, stage, time, elapsed, position| {
-                let (_, _, gust, rng, field) = &mut lanes[j];
-                let field: &WindFieldSpec = field;
+                let l = &mut lanes[j];
                 let clock = StageClock {
                     step: clocks[j].0,
                     stage,
                     time,
                     elapsed,
                 };
-                stage_wind::<M, G>(gust, rng, clocks[j].1, field, clock, position)
+                stage_wind::<M, G>(l.gust, l.rng, clocks[j].1, l.field, clock, position)
             },
         )
     }
 
     /// The RK4 step of [`advance_lanes`](Self::advance_lanes) for flights with the
     /// surface-pressure load: each lane's wind and load asked on its own stage state (the
-    /// load needs the attitude), as [`advance_loaded`](Self::advance_loaded) does for one.
+    /// load needs the attitude). One lane of it is [`advance_loaded`](Self::advance_loaded).
     #[inline(always)]
     pub(super) fn loaded_lanes<T: Pack<N> + FlightLane, const N: usize, M: MeanWindOf>(
         sims: &mut [&mut Self; N],
@@ -86,22 +102,11 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         h: f64,
         clocks: [(u64, MeanWind); N],
     ) -> [RigidState; N] {
-        // disjoint borrows of each simulation, as in `advance_lanes`, with its load
-        let mut lanes = sims.each_mut().map(|s| {
-            let s: &mut Self = s;
-            (
-                &s.model,
-                &s.state,
-                &mut s.gust,
-                &mut s.rng,
-                &s.field,
-                s.pressure.as_deref(),
-            )
-        });
-        let model = lanes[0].0;
+        let mut lanes = Self::lane_parts(sims);
+        let model = lanes[0].model;
         let plate = model.plate();
         let density = model.environment().air_density;
-        let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].1);
+        let states: [&RigidState; N] = std::array::from_fn(|j| lanes[j].state);
         rk4_step_lanes_loaded::<T, N, C>(
             model,
             states,
@@ -109,8 +114,7 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
             h,
             #[inline(always)]
             |j, stage, time, elapsed, s| {
-                let (_, _, gust, rng, field, pressure) = &mut lanes[j];
-                let field: &WindFieldSpec = field;
+                let l = &mut lanes[j];
                 let wind = clocks[j].1;
                 let clock = StageClock {
                     step: clocks[j].0,
@@ -118,13 +122,23 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
                     time,
                     elapsed,
                 };
-                let w = stage_wind::<M, G>(gust, rng, wind, field, clock, s.position);
+                let w = stage_wind::<M, G>(l.gust, l.rng, wind, l.field, clock, s.position);
                 let q = 0.5 * density * wind.mean_speed() * wind.mean_speed();
-                let load = pressure.map_or(ExternalLoad::default(), |p| {
+                let load = l.pressure.map_or(ExternalLoad::default(), |p| {
                     p.load(plate, s.position, s.orientation.normalize(), q)
                 });
                 (w, load)
             },
         )
     }
+}
+
+/// One simulation's parts in a lane step ([`Simulation::lane_parts`]).
+struct LaneParts<'a, G, C> {
+    model: &'a FlightModel<C>,
+    state: &'a RigidState,
+    gust: &'a mut G,
+    rng: &'a mut FlightRng,
+    field: &'a WindFieldSpec,
+    pressure: Option<&'a SurfacePressureLoad>,
 }

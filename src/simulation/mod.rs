@@ -1,7 +1,7 @@
 //! The [`Simulation`] builder and driver: one plate, one flight, stepped or run to impact.
 
 use crate::aero::{AnalyticPlate, CoefficientModel};
-use crate::dynamics::{ExternalLoad, FlightModel};
+use crate::dynamics::FlightModel;
 use crate::environment::Environment;
 use crate::error::{Error, Result};
 use crate::gust::{GustModel, NoGust, StageClock};
@@ -10,7 +10,7 @@ use crate::plate::Plate;
 use crate::rng::FlightRng;
 use crate::scenario::IntegrationParameters;
 use crate::state::RigidState;
-use crate::stepper::{rk4_step, rk4_step_loaded};
+use crate::stepper::rk4_step;
 use crate::targets::{Building, Facade, FacadePass, GroundTouch, RoofContact, TargetPass};
 use crate::wind::{MeanWind, SurfacePressureLoad, WindField, WindFieldSpec};
 use glam::DVec3;
@@ -465,33 +465,13 @@ impl<G: GustModel, C: CoefficientModel> Simulation<G, C> {
         self.step_end(t, next)
     }
 
-    /// [`advance_in`](Self::advance_in) with the surface-pressure load at every stage.
+    /// [`advance_in`](Self::advance_in) with the surface-pressure load at every stage: the
+    /// loaded lane step in one lane.
     #[inline(never)]
     fn advance_loaded<M: MeanWindOf>(&mut self) -> std::result::Result<bool, Halt> {
         let t = self.step_start()?;
-        let n = self.step_index;
-        let (gust, rng, wind, field) = (&mut self.gust, &mut self.rng, self.wind, &self.field);
-        let (pressure, plate) = (self.pressure.as_deref(), self.model.plate());
-        let q = 0.5 * self.model.environment().air_density * wind.mean_speed() * wind.mean_speed();
-        let next = rk4_step_loaded(
-            &self.model,
-            &self.state,
-            t,
-            self.integration.time_step,
-            |stage, time, elapsed, s| {
-                let clock = StageClock {
-                    step: n,
-                    stage,
-                    time,
-                    elapsed,
-                };
-                let w = stage_wind::<M, G>(gust, rng, wind, field, clock, s.position);
-                let load = pressure.map_or(ExternalLoad::default(), |p| {
-                    p.load(plate, s.position, s.orientation.normalize(), q)
-                });
-                (w, load)
-            },
-        );
+        let (h, clock) = (self.integration.time_step, (self.step_index, self.wind));
+        let [next] = Self::loaded_lanes::<f64, 1, M>(&mut [&mut *self], [t], h, [clock]);
         self.step_end(t, next)
     }
 

@@ -1,12 +1,8 @@
 //! The wind at an RK4 stage, with the kind of mean field as a type (one monomorphised step
 //! per kind).
 
-use super::Simulation;
-use crate::aero::{CoefficientModel, FlightLane};
 use crate::gust::{FlowPoint, GustModel, StageClock};
-use crate::lanes::Pack;
 use crate::rng::FlightRng;
-use crate::state::RigidState;
 use crate::stepper::StagePositions;
 use crate::wind::{MeanWind, WindField, WindFieldSpec};
 use glam::DVec3;
@@ -15,26 +11,10 @@ use glam::DVec3;
 /// own monomorphised step (the uniform field never needs the stage position).
 pub(crate) trait MeanWindOf: StagePositions {
     /// True for flights with an [`ExternalLoad`] model ([`SurfacePressureLoad`]): stepped by
-    /// [`rk4_step_loaded`] alone and by `rk4_step_lanes_loaded` in lanes, the load asked on
-    /// each stage's state.
+    /// `rk4_step_lanes_loaded` (in one lane alone), the load asked on each stage's state.
     const LOADED: bool = false;
     /// u(x, t) of `field`.
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3;
-    /// The RK4 step of `N` flights in lanes (`Simulation::advance_lanes`): the plain lane step
-    /// by default, the loaded one for [`LoadedMean`]. A method, so that each kind instantiates
-    /// only its own lane loop (each is compiled in the caller's crate, once per lane width).
-    #[inline(always)]
-    fn lane_step<T: Pack<N> + FlightLane, const N: usize, G: GustModel, C: CoefficientModel>(
-        sims: &mut [&mut Simulation<G, C>; N],
-        t: [f64; N],
-        h: f64,
-        clocks: [(u64, MeanWind); N],
-    ) -> [RigidState; N]
-    where
-        Self: Sized,
-    {
-        Simulation::plain_lanes::<T, N, Self>(sims, t, h, clocks)
-    }
     /// u(x, t) and the field's turbulence at `position` (for a gust model that reads it):
     /// by default the two asked apart.
     #[inline(always)]
@@ -93,15 +73,6 @@ impl StagePositions for LoadedMean {
 
 impl MeanWindOf for LoadedMean {
     const LOADED: bool = true;
-    #[inline(always)]
-    fn lane_step<T: Pack<N> + FlightLane, const N: usize, G: GustModel, C: CoefficientModel>(
-        sims: &mut [&mut Simulation<G, C>; N],
-        t: [f64; N],
-        h: f64,
-        clocks: [(u64, MeanWind); N],
-    ) -> [RigidState; N] {
-        Simulation::loaded_lanes::<T, N, Self>(sims, t, h, clocks)
-    }
     #[inline(always)]
     fn mean(field: &WindFieldSpec, position: DVec3, time: f64) -> DVec3 {
         FieldMean::mean(field, position, time)
