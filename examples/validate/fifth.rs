@@ -11,12 +11,11 @@ use windborne::geometry::rotate_y;
 use windborne::gust::{GustSpec, LocalTurbulenceGust};
 use windborne::impact::Surface;
 use windborne::montecarlo::MonteCarlo;
-use windborne::plate::Plate;
 use windborne::scenario::{
     interpolated_row_deg, kordi_building_flow_scenario_deg, kordi_cfd_field_deg, kordi_roof_pressure_deg,
     kordi_scenario_deg, KordiField, KordiSetup, Scenario, KORDI_INTERNAL_CP, RELEASE_POINT,
 };
-use windborne::site::{Release, SiteBuilding, Source};
+use windborne::site::SiteBuilding;
 use windborne::targets::{Building, Face};
 use windborne::wind::{
     builtin_roof_map, en1991_cp, en1991_zones, BuildingFlowParameters, RoofZone, SurfacePressureLoad, WindField,
@@ -197,18 +196,7 @@ fn release_shares(
     let b = Building::kordi(0.0)?;
     let mut rows = Vec::new();
     for (slope, face) in [("windward", Face::RoofMinusU), ("leeward", Face::RoofPlusU)] {
-        let source = Source {
-            name: slope.into(),
-            building: "Kordi".into(),
-            panel: Plate::roof_sheathing(),
-            release: Release::Roof {
-                face,
-                count: 16,
-                seed: 11,
-                clearance: 0.0,
-            },
-            panels: 1,
-        };
+        let source = crate::support::computed_street::slope_source(slope, "Kordi", face, 1);
         let starts = source.starts(&house, 0.0)?;
         let mut sc = make()?;
         sc.wind.speed = WindSpeedSpec::Fixed(speed);
